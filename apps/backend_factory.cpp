@@ -4,7 +4,7 @@
 #include "reference/cell_system.hpp"
 #include "reference/lbm_solver.hpp"
 #ifdef RBC_HAVE_CUDA
-#include "gpu/gpu_cell_system.hpp"
+#include "gpu/device_cell_system.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #endif
 
@@ -25,7 +25,7 @@ std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const
 std::unique_ptr<run::CellStages> make_cell_stages(const std::string& backend, const scene::Scene& s,
                                                   const LatticeUnits& u) {
 #ifdef RBC_HAVE_CUDA
-  if (backend == "gpu") return std::make_unique<gpu::GpuCellSystem>(s, u);
+  if (backend == "gpu") return std::make_unique<gpu::DeviceCellSystem>(s, u);
 #endif
   return std::make_unique<reference::CellSystem>(s, u);
 }

@@ -15,7 +15,7 @@ namespace {
 constexpr int kBlockX = 128;
 
 template <class S>
-class GpuLbmSolver final : public FluidSolver {
+class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
  public:
   GpuLbmSolver(const Grid& g, double tau0)
       : g_(g), N_(g.nodes()), tau0_(tau0), f_(d3q19::Q * g.nodes()), f_next_(d3q19::Q * g.nodes()),
@@ -56,6 +56,7 @@ class GpuLbmSolver final : public FluidSolver {
     if (f.size() != d3q19::Q * N_) throw std::invalid_argument("population array size != 19*nodes");
     std::vector<S> s(f.begin(), f.end());
     f_.upload(s);
+    u_fresh_ = false;
   }
   void get_populations(std::vector<double>& f) const override {
     std::vector<S> s;
@@ -68,11 +69,19 @@ class GpuLbmSolver final : public FluidSolver {
     p.uw_top = w.top;
     p.uw_bottom = w.bottom;
     const dim3 block(kBlockX), grid((g_.nx + kBlockX - 1) / kBlockX, g_.ny, g_.nz);
-    if (force_mode_ == ForceMode::none)
+    if (fuse_) {
+      p.u = u_.data();
+      if (force_mode_ == ForceMode::none)
+        stream_collide<S, false, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      else
+        stream_collide<S, true, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    } else if (force_mode_ == ForceMode::none) {
       stream_collide<S, false><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    else
+    } else {
       stream_collide<S, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    }
     RBC_CUDA_CHECK_LAUNCH();
+    u_fresh_ = fuse_;
     const int rows = 2 * g_.nz;
     wall_row_sums<<<(rows + 127) / 128, 128>>>(wall_m_.data(), g_.nx, rows, wall_rows_.data());
     RBC_CUDA_CHECK_LAUNCH();
@@ -90,6 +99,35 @@ class GpuLbmSolver final : public FluidSolver {
       exchange_valid_ = true;
     }
     return exchange_;
+  }
+
+  void expect_macroscopic_every_step(bool on) override {
+    fuse_ = on;
+    if (on) u_.resize(3 * N_);
+  }
+
+  double* device_force_field() override {
+    if (force_mode_ != ForceMode::field || F_.size() != 3 * N_) {
+      F_.resize(3 * N_);
+      RBC_CUDA_CHECK(cudaMemset(F_.data(), 0, 3 * N_ * sizeof(double)));
+    }
+    force_mode_ = ForceMode::field;
+    Fu_ = Vec3{};
+    return F_.data();
+  }
+  const double* device_velocity() override {
+    if (!u_fresh_) {  // not written by the last step: compute it now
+      u_.resize(3 * N_);
+      DeviceBuffer<double> drho(N_);
+      gpu::macroscopic<S><<<(N_ + 255) / 256, 256>>>(f_.data(), params(), drho.data(), u_.data());
+      RBC_CUDA_CHECK_LAUNCH();
+      u_fresh_ = true;
+    }
+    return u_.data();
+  }
+  double* device_tau_field() override {
+    if (tau_.size() != N_) tau_.upload(std::vector<double>(N_, tau0_));
+    return tau_.data();
   }
 
   void macroscopic(std::vector<double>& rho, std::vector<double>& u) const override {
@@ -119,7 +157,8 @@ class GpuLbmSolver final : public FluidSolver {
   std::size_t N_;
   double tau0_;
   DeviceBuffer<S> f_, f_next_;
-  DeviceBuffer<double> tau_, F_, wall_m_, wall_rows_;
+  DeviceBuffer<double> tau_, F_, wall_m_, wall_rows_, u_;
+  bool fuse_ = false, u_fresh_ = false;  // u_ written by step(); u_ belongs to the current f_
   ForceMode force_mode_ = ForceMode::none;
   Vec3 Fu_{};
   mutable WallExchange exchange_{};
@@ -127,6 +166,10 @@ class GpuLbmSolver final : public FluidSolver {
 };
 
 }  // namespace
+
+DeviceFluid::~DeviceFluid() = default;
+
+DeviceFluid* device_fluid(FluidSolver& solver) { return dynamic_cast<DeviceFluid*>(&solver); }
 
 std::unique_ptr<FluidSolver> make_lbm_solver(const Grid& g, double tau0, Storage storage) {
   std::string why;

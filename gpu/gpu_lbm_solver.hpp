@@ -10,6 +10,26 @@ namespace rbc::gpu {
 // Storage precision of the populations; arithmetic is always FP64 (core/ functions).
 enum class Storage { fp64, fp32 };
 
+// Device-side access to the GPU solver's own fields, for the GPU cell stages (no host copies).
+// Pointers are device memory, valid until the solver is destroyed; kernels using them must run
+// on the default stream (as the solver's).
+class DeviceFluid {
+ public:
+  virtual ~DeviceFluid();
+  // The SoA force field (3 * nodes) the next steps use; switches the solver to ForceMode::field.
+  // Zero on the first call; afterwards it holds what the caller last wrote.
+  virtual double* device_force_field() = 0;
+  // Velocity (SoA, 3 * nodes) of the current populations, as FluidSolver::macroscopic: written by
+  // step() when expect_macroscopic_every_step(true) (with the force field that step used),
+  // otherwise computed on this call.
+  virtual const double* device_velocity() = 0;
+  // Per-node relaxation time (nodes); switches to the tau field, initialised to tau0 on first use.
+  virtual double* device_tau_field() = 0;
+};
+
+// The device view of a solver made by make_lbm_solver; nullptr for any other solver.
+DeviceFluid* device_fluid(FluidSolver& solver);
+
 std::unique_ptr<FluidSolver> make_lbm_solver(const Grid& g, double tau0, Storage storage = Storage::fp64);
 
 // True when a CUDA device can be used; otherwise `why` says what is missing.

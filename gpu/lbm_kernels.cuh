@@ -19,10 +19,13 @@ struct StepParams {
   double Fux, Fuy, Fuz;
   double uw_top, uw_bottom;
   double* wall_m;     // SoA [3][2 nz nx]: momentum each wall node's links gave the fluid
+  double* u;          // SoA velocity of the new populations (kMacro), as macroscopic() below
 };
 
 // Fused pull streaming (periodic x, z; moving-wall bounce-back in y) + BGK/Guo collision.
-template <class S, bool kForce>
+// kMacro: also write u of the new populations (the macroscopic kernel's arithmetic, on the
+// values as stored), so coupled runs need no second pass over the lattice.
+template <class S, bool kForce, bool kMacro = false>
 __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_old, S* __restrict__ f_new,
                                                       StepParams p) {
   using namespace d3q19;
@@ -66,6 +69,16 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
   }
   RBC_UNROLL
   for (int i = 0; i < Q; ++i) f_new[i * N + n] = static_cast<S>(f[i]);
+  if (kMacro) {
+    const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
+    double fs[Q];
+    RBC_UNROLL
+    for (int i = 0; i < Q; ++i) fs[i] = static_cast<double>(static_cast<S>(f[i]));
+    const auto m = lbm::moments_post_collision<double>(fs, Fx, Fy, Fz);
+    p.u[n] = m.ux;
+    p.u[N + n] = m.uy;
+    p.u[2 * N + n] = m.uz;
+  }
 }
 
 // Sum each wall row over x in ascending order (same order as the reference).

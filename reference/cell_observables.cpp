@@ -131,4 +131,32 @@ std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector
   return out;
 }
 
+run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
+                                     const std::vector<Vec3>& F, const std::vector<Vec3>& v,
+                                     const std::vector<double>& T1, const std::vector<double>& T_iso,
+                                     const ObservableScales& k) {
+  std::vector<Vec3> q(F.size()), n;
+  std::vector<double> area;
+  nodal_area_normal(ref, X, area, n);
+  for (std::size_t i = 0; i < F.size(); ++i) q[i] = (1.0 / area[i]) * F[i];  // load per area
+  std::vector<Sym3> S;
+  cell_stresslets(ref, X, q, v, k.mu0, k.lambda, S);
+  const ParticleStress P = particle_stress(S, k.box_volume, k.mu0, k.gamma_dot0);
+  const auto shapes = cell_shapes(ref.mesh, X);
+  std::vector<double> Ae;
+  element_areas(ref.mesh, X, Ae);
+  const auto T = cell_mean_tensions(ref.topology.num_elements, T1, T_iso, Ae);
+  run::CellObservables o{P.rheology.mu_sp, P.rheology.N1, P.rheology.N2, 0, 0, 0, 0, 0};
+  for (std::size_t c = 0; c < shapes.size(); ++c) {
+    o.taylor_D += shapes[c].D;
+    o.a_max += shapes[c].a_max / k.a0;
+    o.theta += shapes[c].theta;
+    o.T1 += T[c].T1;
+    o.T_iso += T[c].T_iso;
+  }
+  const double nc = static_cast<double>(shapes.size());
+  o.taylor_D /= nc, o.a_max /= nc, o.theta /= nc, o.T1 /= nc, o.T_iso /= nc;
+  return o;
+}
+
 }  // namespace rbc::reference

@@ -10,6 +10,7 @@
 #include "core/cells/equivalent_ellipsoid.hpp"
 #include "core/cells/stresslet.hpp"
 #include "core/cells/sym3.hpp"
+#include "core/run/cell_stages.hpp"
 #include "core/membrane/membrane_reference.hpp"
 #include "core/vec3.hpp"
 
@@ -47,5 +48,18 @@ struct CellTensions {
 std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector<double>& T1,
                                              const std::vector<double>& T_iso,
                                              const std::vector<double>& element_area);
+
+// The timeseries.csv observables of all cells from their state (shared by both backends, so the
+// summary arithmetic is written once): X node positions and F nodal forces on the fluid
+// (lattice units), v node velocities, T1 and T_iso per element [Gs]. mu_sp, N1, N2 from the
+// particle stress of all cells in the box volume V; D, a_max [a0], theta, T1, T_iso are means
+// over the cells in cell order (one cell: that cell's values).
+struct ObservableScales {
+  double a0, mu0, gamma_dot0, lambda, box_volume;
+};
+run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
+                                     const std::vector<Vec3>& F, const std::vector<Vec3>& v,
+                                     const std::vector<double>& T1, const std::vector<double>& T_iso,
+                                     const ObservableScales& k);
 
 }  // namespace rbc::reference

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/membrane/evans_fung.hpp"
 #include "core/membrane/icosphere.hpp"
@@ -44,13 +45,20 @@ std::vector<Vec3> place_cell(const membrane::TriMesh& mesh, const scene::Scene& 
   return X;
 }
 
-CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u)
+CellSetup make_cell_setup(const scene::Scene& s, const LatticeUnits& u) {
+  CellSetup c{membrane::make_membrane_reference(reference_shape(s)), parameters(s, u), {}};
+  c.X = place_cell(c.reference.mesh, s, u);
+  return c;
+}
+
+CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u) : CellSystem(s, u, make_cell_setup(s, u)) {}
+
+CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u, CellSetup setup)
     : g_(u.grid), a0_(u.a0), Gs_(u.Gs), mu0_(u.mu0), gamma_dot0_(u.gamma_dot0), lambda_(s.lambda), tau0_(u.tau0),
       indicator_bound_(s.indicator_bound), volume_constraint_(s.volume_constraint),
       integrator_(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
-      mech_(membrane::make_membrane_reference(reference_shape(s)), parameters(s, u)), spreader_(u.grid),
-      indicator_(u.grid) {
-  X_ = place_cell(mech_.reference().mesh, s, u);
+      mech_(std::move(setup.reference), setup.parameters), spreader_(u.grid), indicator_(u.grid),
+      X_(std::move(setup.X)) {
   check_markers_in_channel(g_, X_);
   X_at_indicator_ = X_;
 }
@@ -83,31 +91,18 @@ std::vector<std::string> CellSystem::stage_lines() const {
 void CellSystem::spread_forces(std::vector<double>& field) {
   x_a0_.resize(X_.size());
   for (std::size_t i = 0; i < X_.size(); ++i) x_a0_[i] = (1.0 / a0_) * X_[i];
-  membrane_forces(x_a0_, f_);  // [Gs a0], force of the membrane on the fluid
+  mech_.membrane_forces(x_a0_, f_);  // [Gs a0], force of the membrane on the fluid
   F_.resize(f_.size());
   for (std::size_t i = 0; i < f_.size(); ++i) F_[i] = (Gs_ * a0_) * f_[i];
   if (field.size() != 3 * g_.nodes()) field.assign(3 * g_.nodes(), 0.0);
-  spread(X_, F_, field);
+  spreader_.spread(X_, F_, field, ForceSpreader::Clear::touched);
 }
-
-void CellSystem::membrane_forces(const std::vector<Vec3>& x, std::vector<Vec3>& f) { mech_.membrane_forces(x, f); }
-void CellSystem::tensions(std::vector<double>& T1, std::vector<double>& T_iso) {
-  T1 = mech_.T1();
-  T_iso = mech_.T_iso();
-}
-void CellSystem::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field) {
-  spreader_.spread(X, F, field, ForceSpreader::Clear::touched);
-}
-void CellSystem::advance(const std::vector<double>& u, const WallSpeeds& walls, std::vector<Vec3>& X) {
-  advance_markers(u, g_, walls, integrator_, 1.0, X);
-}
-void CellSystem::restore(std::vector<Vec3>& x) { restore_volumes(mech_.reference(), x); }
 
 void CellSystem::advect(const std::vector<double>& u, const WallSpeeds& walls) {
-  advance(u, walls, X_);
+  advance_markers(u, g_, walls, integrator_, 1.0, X_);
   if (volume_constraint_) {
     for (std::size_t i = 0; i < X_.size(); ++i) x_a0_[i] = (1.0 / a0_) * X_[i];
-    restore(x_a0_);
+    restore_volumes(mech_.reference(), x_a0_);
     for (std::size_t i = 0; i < X_.size(); ++i) X_[i] = a0_ * x_a0_[i];
   }
   check_markers_in_channel(g_, X_);
@@ -127,22 +122,30 @@ bool CellSystem::update_viscosity(std::vector<double>& tau) {
 }
 
 run::CellObservables CellSystem::observe(const std::vector<double>& u, const WallSpeeds& walls) {
-  std::vector<Vec3> v, q(F_.size()), n;
-  std::vector<double> area;
+  std::vector<Vec3> v;
   interpolate_velocities(u, g_, walls, X_, v);
-  nodal_area_normal(mech_.reference(), X_, area, n);
-  for (std::size_t i = 0; i < F_.size(); ++i) q[i] = (1.0 / area[i]) * F_[i];
-  std::vector<cells::Sym3> S;
-  cell_stresslets(mech_.reference(), X_, q, v, mu0_, lambda_, S);
-  const double V = static_cast<double>(g_.nodes());
-  const ParticleStress P = particle_stress(S, V, mu0_, gamma_dot0_);
-  const auto shape = cell_shapes(mech_.reference().mesh, X_).at(0);
-  std::vector<double> Ae;
-  element_areas(mech_.reference().mesh, X_, Ae);
-  std::vector<double> T1, T_iso;
-  tensions(T1, T_iso);
-  const auto T = cell_mean_tensions(mech_.num_elements(), T1, T_iso, Ae).at(0);
-  return {P.rheology.mu_sp, P.rheology.N1, P.rheology.N2, shape.D, shape.a_max / a0_, shape.theta, T.T1, T.T_iso};
+  const ObservableScales k{a0_, mu0_, gamma_dot0_, lambda_, static_cast<double>(g_.nodes())};
+  return summarize_cells(mech_.reference(), X_, F_, v, mech_.T1(), mech_.T_iso(), k);
 }
+
+void CellSystem::start(FluidSolver& fluid) {
+  fluid.macroscopic(rho_, u_);                // velocity at t_0 for the first observables
+  fluid.expect_macroscopic_every_step(true);  // the nodes need u after every step
+  update_viscosity(fluid);
+}
+void CellSystem::spread_forces(FluidSolver& fluid) {
+  spread_forces(field_);
+  fluid.set_force_field(field_);
+}
+void CellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
+  fluid.macroscopic(rho_, u_);
+  advect(u_, walls);
+}
+bool CellSystem::update_viscosity(FluidSolver& fluid) {
+  if (!update_viscosity(tau_)) return false;
+  fluid.set_tau_field(tau_);
+  return true;
+}
+run::CellObservables CellSystem::observe(FluidSolver&, const WallSpeeds& walls) { return observe(u_, walls); }
 
 }  // namespace rbc::reference

@@ -18,35 +18,40 @@
 
 namespace rbc::reference {
 
-class CellSystem : public run::CellStages {
+// What a scene's cells start from, shared by both backends: the reference mesh (with its
+// reference state), the membrane parameters and the node positions (lattice units).
+struct CellSetup {
+  membrane::MembraneReference reference;
+  membrane::MembraneParameters parameters;
+  std::vector<Vec3> X;
+};
+CellSetup make_cell_setup(const scene::Scene& s, const LatticeUnits& u);
+
+class CellSystem final : public run::CellStages {
  public:
   CellSystem(const scene::Scene& s, const LatticeUnits& u);
+  CellSystem(const scene::Scene& s, const LatticeUnits& u, CellSetup setup);
 
-  void spread_forces(std::vector<double>& force_field) override;
-  void advect(const std::vector<double>& u, const WallSpeeds& walls) override;
-  bool update_viscosity(std::vector<double>& tau) override;
-  run::CellObservables observe(const std::vector<double>& u, const WallSpeeds& walls) override;
+  // CellStages over the reference fluid's host arrays (FluidSolver::set_force_field,
+  // macroscopic, set_tau_field).
+  void start(FluidSolver& fluid) override;
+  void spread_forces(FluidSolver& fluid) override;
+  void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
+  bool update_viscosity(FluidSolver& fluid) override;
+  run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
   bool has_viscosity_contrast() const override { return lambda_ != 1.0; }
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override { return indicator_updates_; }
 
+  // The same stages on explicit host fields (tests drive a step by hand with these).
+  void spread_forces(std::vector<double>& force_field);                 // SoA 3N
+  void advect(const std::vector<double>& u, const WallSpeeds& walls);   // u SoA 3N
+  bool update_viscosity(std::vector<double>& tau);                      // N
+  run::CellObservables observe(const std::vector<double>& u, const WallSpeeds& walls);
+
   const std::vector<Vec3>& nodes() const { return X_; }
   const membrane::MembraneReference& reference_mesh() const { return mech_.reference(); }
-
- protected:
-  // The stages another backend may take over (gpu/gpu_cell_system.hpp); everything else,
-  // including the scaling between lattice and a0 units, stays here so both share it.
-  // f = membrane forces [Gs a0] at x [a0]; afterwards tensions() gives that state's T1, T_iso.
-  virtual void membrane_forces(const std::vector<Vec3>& x, std::vector<Vec3>& f);
-  virtual void tensions(std::vector<double>& T1, std::vector<double>& T_iso);
-  // field = spread of F at X (lattice units), as ForceSpreader with Clear::touched.
-  virtual void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field);
-  // X advanced on the frozen field u; then x [a0] projected to the reference volume.
-  virtual void advance(const std::vector<double>& u, const WallSpeeds& walls, std::vector<Vec3>& X);
-  virtual void restore(std::vector<Vec3>& x);
-  const MembraneMechanics& mechanics() const { return mech_; }
-  const Grid& lattice() const { return g_; }
-  NodeIntegrator integrator() const { return integrator_; }
+  int num_cells() const { return static_cast<int>(X_.size() / mech_.num_nodes()); }
 
  private:
   Grid g_;
@@ -58,6 +63,7 @@ class CellSystem : public run::CellStages {
   InteriorIndicator indicator_;
   std::vector<Vec3> X_, X_at_indicator_;  // lattice coordinates
   std::vector<Vec3> x_a0_, f_, F_;        // a0 units; forces [Gs a0] and lattice
+  std::vector<double> rho_, u_, field_, tau_;  // the fluid's fields as this backend sees them
   double indicator_updates_ = 0;
 };
 

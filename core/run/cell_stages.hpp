@@ -17,19 +17,24 @@ struct CellObservables {
   double T1, T_iso;             // area-weighted mean tensions / Gs
 };
 
+// Each call takes the fluid solver of the same backend: a backend reads and writes that
+// solver's own arrays (host vectors for the reference, device memory for the GPU), so no field
+// crosses the interface on the device path.
 class CellStages {
  public:
   virtual ~CellStages() = default;
-  // Membrane forces at the current node positions, spread onto the lattice force field (SoA 3N).
-  virtual void spread_forces(std::vector<double>& force_field) = 0;
-  // Move the nodes with the velocity field u (SoA) of the new time level; walls at that time.
-  virtual void advect(const std::vector<double>& u, const WallSpeeds& walls) = 0;
-  // Rebuild the indicator and the tau field when the nodes have moved more than the bound since
-  // the last rebuild; returns true if it did (then `tau` holds the new field).
-  virtual bool update_viscosity(std::vector<double>& tau) = 0;
+  // Before the first step: the velocity of the initial state and the initial viscosity field.
+  virtual void start(FluidSolver& fluid) = 0;
+  // Membrane forces at the current node positions, spread onto the fluid's force field (Guo).
+  virtual void spread_forces(FluidSolver& fluid) = 0;
+  // After fluid.step: move the nodes with the fluid's new velocity field; walls at that time.
+  virtual void advect(FluidSolver& fluid, const WallSpeeds& walls) = 0;
+  // Rebuild the indicator and the fluid's tau field when the nodes have moved more than the
+  // bound since the last rebuild; returns true if it did.
+  virtual bool update_viscosity(FluidSolver& fluid) = 0;
   // Observables at the current positions: needs the forces of the current positions
-  // (spread_forces called first) and the velocity field at this time.
-  virtual CellObservables observe(const std::vector<double>& u, const WallSpeeds& walls) = 0;
+  // (spread_forces called first) and the velocity of the current time (the last advect's).
+  virtual CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) = 0;
   virtual bool has_viscosity_contrast() const = 0;
   virtual std::vector<std::string> stage_lines() const = 0;  // "name: detail"
   virtual double indicator_updates() const = 0;

@@ -142,12 +142,8 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   const double t_window = window_periods > 0 ? s.t_end - window_periods / s.f_in : 1e300;
   std::vector<double> t_prof;
   std::vector<std::vector<double>> u_prof(g.ny);
-  std::vector<double> rho_f, u_f, F_field, tau_field;
-  if (cells) {  // velocity at t_0 for the first observables; initial viscosity field
-    solver.macroscopic(rho_f, u_f);
-    solver.expect_macroscopic_every_step(true);  // the nodes need u after every step
-    if (cells->update_viscosity(tau_field)) solver.set_tau_field(tau_field);
-  }
+  std::vector<double> rho_f, u_f;
+  if (cells) cells->start(solver);  // velocity at t_0 for the first observables; viscosity field
   WallExchange previous{};
   const bool tty = isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
@@ -159,9 +155,8 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     const bool sample = n >= 1 && n >= next_sample;
     CellObservables obs{};
     if (cells) {  // immersed boundary: membrane forces of t_n onto the lattice (Guo forcing)
-      cells->spread_forces(F_field);
-      if (sample) obs = cells->observe(u_f, shear.walls(static_cast<double>(n)));
-      solver.set_force_field(F_field);
+      cells->spread_forces(solver);
+      if (sample) obs = cells->observe(solver, shear.walls(static_cast<double>(n)));
     }
     solver.step(shear.walls(n + 0.5));  // walls and momentum exchange act at mid-step
     if (sample) {
@@ -182,9 +177,8 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     }
     if (n + 1 >= next_sample) previous = solver.last_wall_exchange();  // half of the next row
     if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
-      solver.macroscopic(rho_f, u_f);
-      cells->advect(u_f, shear.walls(n + 1.0));
-      if (cells->update_viscosity(tau_field)) solver.set_tau_field(tau_field);
+      cells->advect(solver, shear.walls(n + 1.0));
+      cells->update_viscosity(solver);
     }
     const double t_int = (n + 1) * u.gamma_dot0;  // fields are at integer time n + 1
     if (sample && profile && window_periods > 0 && t_int >= t_window) {

@@ -21,7 +21,7 @@ struct Snapshot {
   std::vector<double> shape, tension, I;
 };
 
-Snapshot run(int threads) {
+Snapshot snapshot(int threads) {
   omp_set_num_threads(threads);
   const membrane::MembraneReference ref = membrane::make_membrane_reference(membrane::make_icosphere(3, 4.0));
   const int nn = ref.topology.num_nodes, nc = 4;
@@ -59,7 +59,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 
 TEST(CellThreads, BitwiseIdenticalOnOneAndTwoThreads) {
   const int saved = omp_get_max_threads();
-  const Snapshot a = run(1), b = run(2);
+  const Snapshot a = snapshot(1), b = snapshot(2);
   omp_set_num_threads(saved);
   EXPECT_TRUE(same_bits(a.S, b.S));
   EXPECT_TRUE(same_bits(a.shape, b.shape));

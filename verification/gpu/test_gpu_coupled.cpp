@@ -15,7 +15,7 @@
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
-#include "gpu/gpu_cell_system.hpp"
+#include "gpu/device_cell_system.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "reference/cell_system.hpp"
 #include "reference/lbm_solver.hpp"
@@ -83,7 +83,7 @@ Run run(const char* text, bool gpu, const std::string& dir) {
   std::unique_ptr<run::CellStages> cells;
   if (gpu) {
     solver = gpu::make_lbm_solver(u.grid, u.tau0);
-    cells = std::make_unique<gpu::GpuCellSystem>(s, u);
+    cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
   } else {
     solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
     cells = std::make_unique<reference::CellSystem>(s, u);

@@ -1,0 +1,260 @@
+// GPU cell stages on the device-resident fluid (gpu/device_cell_system.hpp). The scalings and
+// the order of the stages are those of reference/cell_system.cpp; the stages are gpu_membrane
+// and gpu_ibm; the observables are reference::summarize_cells on downloaded node state.
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "gpu/cuda_check.hpp"
+#include "gpu/device_buffer.hpp"
+#include "gpu/device_cell_system.hpp"
+#include "gpu/gpu_ibm.hpp"
+#include "gpu/gpu_lbm_solver.hpp"
+#include "gpu/gpu_membrane.hpp"
+#include "reference/cell_observables.hpp"
+#include "reference/cell_system.hpp"
+#include "reference/ibm_interpolation.hpp"
+#include "reference/interior_indicator.hpp"
+
+namespace rbc::gpu {
+
+namespace {
+
+constexpr int kBlock = 256;
+unsigned blocks(long long n) { return static_cast<unsigned>((n + kBlock - 1) / kBlock); }
+
+// out[m] = k * in[m]: the reference's (1/a0) X, a0 x and (Gs a0) f.
+__global__ void scale_kernel(const Vec3* __restrict__ in, double k, int M, Vec3* __restrict__ out) {
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m < M) out[m] = k * in[m];
+}
+
+// Per-block maximum of |X - X0| (a maximum does not depend on the order it is taken in).
+__global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restrict__ X0, int M,
+                                 double* __restrict__ block_max) {
+  __shared__ double s[kBlock];
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  s[threadIdx.x] = m < M ? norm(X[m] - X0[m]) : 0.0;
+  __syncthreads();
+  for (int h = kBlock / 2; h > 0; h /= 2) {
+    if (threadIdx.x < h) s[threadIdx.x] = fmax(s[threadIdx.x], s[threadIdx.x + h]);
+    __syncthreads();
+  }
+  if (threadIdx.x == 0) block_max[blockIdx.x] = s[0];
+}
+
+// tau[idx[k]] = val[k]: the nodes whose relaxation time the indicator rebuild changed.
+__global__ void scatter_kernel(const unsigned long long* __restrict__ idx, const double* __restrict__ val, int K,
+                               double* __restrict__ tau) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < K) tau[idx[k]] = val[k];
+}
+
+DeviceFluid& device_of(FluidSolver& fluid) {
+  DeviceFluid* d = device_fluid(fluid);
+  if (!d) throw std::invalid_argument("gpu cell stages need the gpu fluid solver (got backend " + fluid.backend() + ")");
+  return *d;
+}
+
+// CUDA events around a stage, summed when read.
+struct StageClock {
+  bool on = false;
+  std::vector<std::pair<cudaEvent_t, cudaEvent_t>> marks[5];
+  void begin(int k) {
+    if (!on) return;
+    cudaEvent_t e;
+    RBC_CUDA_CHECK(cudaEventCreate(&e));
+    RBC_CUDA_CHECK(cudaEventRecord(e));
+    marks[k].push_back({e, nullptr});
+  }
+  void end(int k) {
+    if (!on) return;
+    cudaEvent_t e;
+    RBC_CUDA_CHECK(cudaEventCreate(&e));
+    RBC_CUDA_CHECK(cudaEventRecord(e));
+    marks[k].back().second = e;
+  }
+  double total(int k) const {
+    double ms = 0;
+    for (const auto& [a, b] : marks[k]) {
+      float t = 0;
+      RBC_CUDA_CHECK(cudaEventSynchronize(b));
+      RBC_CUDA_CHECK(cudaEventElapsedTime(&t, a, b));
+      ms += t;
+    }
+    return ms;
+  }
+  void clear() {
+    for (auto& v : marks)
+      for (auto& [a, b] : v) cudaEventDestroy(a), cudaEventDestroy(b);
+    for (auto& v : marks) v.clear();
+  }
+  ~StageClock() { clear(); }
+};
+enum Stage { kMembrane, kSpreading, kNodeUpdate, kVolume, kViscosity };
+
+}  // namespace
+
+struct DeviceCellSystem::Impl {
+  Grid g;
+  double a0, Gs, mu0, gamma_dot0, lambda, tau0, bound;
+  bool volume_constraint;
+  NodeIntegrator integrator;
+  membrane::MembraneReference ref;  // host copy: indicator, observables
+  GpuMembrane membrane;
+  GpuImmersedBoundary ibm;
+  reference::InteriorIndicator indicator;
+  int nc, M;
+  DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
+  DeviceBuffer<double> block_max, tau_val;
+  DeviceBuffer<unsigned long long> tau_idx;
+  std::vector<double> tau;  // host mirror of the tau field (reference::update_relaxation_times)
+  double updates = 0;
+  long long timed_steps = 0;
+  StageClock clock;
+
+  Impl(const scene::Scene& s, const LatticeUnits& u, reference::CellSetup c)
+      : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
+        bound(s.indicator_bound), volume_constraint(s.volume_constraint),
+        integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4), ref(c.reference),
+        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid),
+        nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())) {
+    reference::check_markers_in_channel(g, c.X);
+    X.upload(c.X);
+    X_ind.upload(c.X);
+    x_a0.resize(M), f.resize(M), F.resize(M), v.resize(M);
+    block_max.resize(blocks(M));
+  }
+
+  void scale(const Vec3* in, double k, Vec3* out) {
+    scale_kernel<<<blocks(M), kBlock>>>(in, k, M, out);
+    RBC_CUDA_CHECK_LAUNCH();
+  }
+  std::vector<Vec3> host_nodes() const {
+    std::vector<Vec3> h;
+    X.download(h);
+    return h;
+  }
+};
+
+DeviceCellSystem::DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u)
+    : d_(std::make_unique<Impl>(s, u, reference::make_cell_setup(s, u))) {}
+DeviceCellSystem::~DeviceCellSystem() = default;
+
+bool DeviceCellSystem::has_viscosity_contrast() const { return d_->lambda != 1.0; }
+double DeviceCellSystem::indicator_updates() const { return d_->updates; }
+int DeviceCellSystem::num_cells() const { return d_->nc; }
+int DeviceCellSystem::num_markers() const { return d_->M; }
+std::vector<Vec3> DeviceCellSystem::nodes() const { return d_->host_nodes(); }
+
+std::vector<std::string> DeviceCellSystem::stage_lines() const {
+  char b[200];
+  std::snprintf(b, sizeof b,
+                "gpu-cell-stages: %d cells, %d markers; membrane, sorted-gather spreading, %s node update%s%s on the "
+                "device; observables from downloaded node state at samples",
+                d_->nc, d_->M, d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
+                d_->volume_constraint ? ", volume projection" : "",
+                has_viscosity_contrast() ? ", indicator rebuilt on the host and tau written on the device" : "");
+  return {b};
+}
+
+void DeviceCellSystem::start(FluidSolver& fluid) {
+  device_of(fluid);
+  fluid.expect_macroscopic_every_step(true);  // the nodes need u after every step
+  update_viscosity(fluid);
+}
+
+void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
+  Impl& d = *d_;
+  double* field = device_of(fluid).device_force_field();
+  d.clock.begin(kMembrane);
+  d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
+  d.membrane.membrane_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
+  d.scale(d.f.data(), d.Gs * d.a0, d.F.data());
+  d.clock.end(kMembrane);
+  d.clock.begin(kSpreading);
+  d.ibm.spread(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
+  d.clock.end(kSpreading);
+  d.timed_steps += d.clock.on;
+}
+
+void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
+  Impl& d = *d_;
+  const double* u = device_of(fluid).device_velocity();
+  d.clock.begin(kNodeUpdate);
+  d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
+  d.clock.end(kNodeUpdate);
+  if (d.volume_constraint) {
+    d.clock.begin(kVolume);
+    d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
+    d.membrane.restore_volumes(d.x_a0.data(), d.nc);
+    d.scale(d.x_a0.data(), d.a0, d.X.data());
+    d.clock.end(kVolume);
+  }
+}
+
+bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
+  Impl& d = *d_;
+  if (!has_viscosity_contrast()) return false;
+  double* tau_field = device_of(fluid).device_tau_field();
+  d.clock.begin(kViscosity);
+  if (d.updates > 0) {
+    max_displacement<<<blocks(d.M), kBlock>>>(d.X.data(), d.X_ind.data(), d.M, d.block_max.data());
+    RBC_CUDA_CHECK_LAUNCH();
+    std::vector<double> bm;
+    d.block_max.download(bm);
+    const double moved = bm.empty() ? 0.0 : *std::max_element(bm.begin(), bm.end());
+    if (moved < d.bound) {
+      d.clock.end(kViscosity);
+      return false;
+    }
+  }
+  d.indicator.update(d.ref.mesh, d.host_nodes());
+  if (d.tau.size() != d.g.nodes()) d.tau.assign(d.g.nodes(), d.tau0);
+  reference::update_relaxation_times(d.indicator, d.tau0, d.lambda, d.tau);
+  // Only the nodes the last two rebuilds touched changed (update_relaxation_times' rule).
+  std::vector<unsigned long long> idx;
+  for (const auto* l : {&d.indicator.previously_touched(), &d.indicator.touched()}) idx.insert(idx.end(), l->begin(), l->end());
+  std::vector<double> val(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) val[k] = d.tau[idx[k]];
+  d.tau_idx.upload(idx);
+  d.tau_val.upload(val);
+  if (!idx.empty()) {
+    scatter_kernel<<<blocks(static_cast<long long>(idx.size())), kBlock>>>(d.tau_idx.data(), d.tau_val.data(),
+                                                                          static_cast<int>(idx.size()), tau_field);
+    RBC_CUDA_CHECK_LAUNCH();
+  }
+  RBC_CUDA_CHECK(cudaMemcpy(d.X_ind.data(), d.X.data(), d.M * sizeof(Vec3), cudaMemcpyDeviceToDevice));
+  d.updates += 1;
+  d.clock.end(kViscosity);
+  return true;
+}
+
+run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpeeds& walls) {
+  Impl& d = *d_;
+  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
+  std::vector<Vec3> X, F, v;
+  d.X.download(X);
+  d.F.download(F);
+  d.v.download(v);
+  reference::check_markers_in_channel(d.g, X);
+  const std::vector<double> T1 = d.membrane.T1(), T2 = d.membrane.T2();
+  std::vector<double> T_iso(T1.size());
+  for (std::size_t e = 0; e < T1.size(); ++e) T_iso[e] = 0.5 * (T1[e] + T2[e]);  // as MembraneMechanics::T_iso
+  const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
+  return reference::summarize_cells(d.ref, X, F, v, T1, T_iso, k);
+}
+
+void DeviceCellSystem::set_stage_timing(bool on) {
+  d_->clock.clear();
+  d_->clock.on = on;
+  d_->timed_steps = 0;
+}
+
+CellStageTimes DeviceCellSystem::stage_times() const {
+  const StageClock& c = d_->clock;
+  return {c.total(kMembrane), c.total(kSpreading), c.total(kNodeUpdate), c.total(kVolume), c.total(kViscosity),
+          d_->timed_steps};
+}
+
+}  // namespace rbc::gpu

@@ -1,0 +1,59 @@
+#pragma once
+// The GPU cell stages (issue 7): every per-step stage runs on the device on the GPU fluid's own
+// arrays (gpu::DeviceFluid), with no host copy per step:
+//   spread_forces   x/a0 -> membrane forces (gpu_membrane) -> F = Gs a0 f -> sorted-gather
+//                   spreading into the fluid's device force field (gpu_ibm)
+//   advect          RK4 / Euler node update on the fluid's device velocity, volume projection
+//   update_viscosity  the largest node displacement since the last rebuild (device reduction);
+//                   when it passes the bound, the indicator is rebuilt (host code of
+//                   reference/interior_indicator, on the downloaded positions) and the changed
+//                   tau values are written into the fluid's device tau field
+//   observe         (at sample times) node velocities interpolated on the device; the
+//                   stresslet, ellipsoid and tension sums are reference::summarize_cells on the
+//                   downloaded node state, so the observables are the reference's arithmetic.
+// Same orchestration and scalings as reference::CellSystem, so the verification build gives
+// the reference's time series bit for bit (verification/gpu/test_gpu_coupled.cpp).
+// The markers are checked against the channel at every sample (the reference checks every step).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/run/cell_stages.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/units.hpp"
+
+namespace rbc::gpu {
+
+// Accumulated device time per stage [ms] (CUDA events), when timing is on.
+struct CellStageTimes {
+  double membrane = 0, spreading = 0, node_update = 0, volume = 0, viscosity = 0;
+  long long steps = 0;  // spread_forces calls timed
+};
+
+class DeviceCellSystem final : public run::CellStages {
+ public:
+  DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u);
+  ~DeviceCellSystem() override;
+
+  void start(FluidSolver& fluid) override;
+  void spread_forces(FluidSolver& fluid) override;
+  void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
+  bool update_viscosity(FluidSolver& fluid) override;
+  run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
+  bool has_viscosity_contrast() const override;
+  std::vector<std::string> stage_lines() const override;
+  double indicator_updates() const override;
+
+  int num_cells() const;
+  int num_markers() const;
+  std::vector<Vec3> nodes() const;  // downloads (synchronises)
+
+  void set_stage_timing(bool on);  // CUDA events around each stage
+  CellStageTimes stage_times() const;  // synchronises
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace rbc::gpu
