@@ -17,6 +17,7 @@
 #include "core/run/run_driver.hpp"
 #include "gpu/cuda_check.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
+#include "benchmarks/gpu_timing.cuh"
 
 using namespace rbc;
 
@@ -29,62 +30,19 @@ struct Result {
 };
 std::map<std::string, Result> g_results;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-__global__ void copy16(const double2* __restrict__ a, double2* __restrict__ b, std::size_t n) {
-  for (std::size_t k = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x; k < n;
-       k += static_cast<std::size_t>(gridDim.x) * blockDim.x)
-    b[k] = a[k];
-}
-
-// Time `fn` (which enqueues `reps` units of work) with events; returns median ms per unit.
 template <class F>
-double time_events(F&& fn, int reps) {
-  cudaEvent_t t0, t1;
-  RBC_CUDA_CHECK(cudaEventCreate(&t0));
-  RBC_CUDA_CHECK(cudaEventCreate(&t1));
-  for (int k = 0; k < kWarm; ++k) fn(1);
-  RBC_CUDA_CHECK(cudaDeviceSynchronize());
-  std::vector<double> ms;
-  for (int r = 0; r < kRepeats; ++r) {
-    RBC_CUDA_CHECK(cudaEventRecord(t0));
-    fn(reps);
-    RBC_CUDA_CHECK(cudaEventRecord(t1));
-    RBC_CUDA_CHECK(cudaEventSynchronize(t1));
-    float m = 0;
-    RBC_CUDA_CHECK(cudaEventElapsedTime(&m, t0, t1));
-    ms.push_back(m / reps);
-  }
-  cudaEventDestroy(t0);
-  cudaEventDestroy(t1);
-  return median(ms);
-}
+double time_events(F&& fn, int reps) { return bench::time_events(fn, reps, kWarm, kRepeats); }
 
 void BM_Copy16(benchmark::State& st) {
   // Same footprint as one FP64 lattice read + one written: 2 x 152 B per node.
-  const std::size_t n2 = d3q19::Q * kGrid.nodes() / 2;  // double2 elements
-  double2 *a, *b;
-  RBC_CUDA_CHECK(cudaMalloc(&a, n2 * sizeof(double2)));
-  RBC_CUDA_CHECK(cudaMalloc(&b, n2 * sizeof(double2)));
-  RBC_CUDA_CHECK(cudaMemset(a, 1, n2 * sizeof(double2)));
-  int sms = 0;
-  RBC_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, 0));
+  const double bytes = 2.0 * d3q19::Q * 8 * kGrid.nodes();
   double ms = 0;
   for (auto _ : st) {
-    ms = time_events([&](int reps) {
-      for (int r = 0; r < reps; ++r) copy16<<<sms * 8, 256>>>(a, b, n2);
-    }, kSteps);
+    ms = bench::time_copy16(static_cast<std::size_t>(bytes), kSteps, kWarm, kRepeats);
     st.SetIterationTime(ms * 1e-3);
   }
-  RBC_CUDA_CHECK_LAUNCH();
-  const double bytes = 2.0 * n2 * sizeof(double2);
   st.counters["GB/s"] = bytes / (ms * 1e-3) * 1e-9;
   g_results["copy16"] = {ms, bytes / kGrid.nodes()};
-  cudaFree(a);
-  cudaFree(b);
 }
 
 void run_lbm(benchmark::State& st, const std::string& key, gpu::Storage storage, bool tau_field, bool force_field,

@@ -110,6 +110,7 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<unsigned long long> tau_idx;
   std::vector<double> tau;  // host mirror of the tau field (reference::update_relaxation_times)
   double updates = 0;
+  bool atomic = false;
   long long timed_steps = 0;
   StageClock clock;
 
@@ -173,7 +174,10 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.scale(d.f.data(), d.Gs * d.a0, d.F.data());
   d.clock.end(kMembrane);
   d.clock.begin(kSpreading);
-  d.ibm.spread(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
+  if (d.atomic)
+    d.ibm.spread_atomic(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
+  else
+    d.ibm.spread(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
   d.clock.end(kSpreading);
   d.timed_steps += d.clock.on;
 }
@@ -244,6 +248,8 @@ run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpe
   const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
   return reference::summarize_cells(d.ref, X, F, v, T1, T_iso, k);
 }
+
+void DeviceCellSystem::set_atomic_spreading(bool on) { d_->atomic = on; }
 
 void DeviceCellSystem::set_stage_timing(bool on) {
   d_->clock.clear();

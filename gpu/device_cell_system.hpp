@@ -48,6 +48,9 @@ class DeviceCellSystem final : public run::CellStages {
   int num_markers() const;
   std::vector<Vec3> nodes() const;  // downloads (synchronises)
 
+  // Spreading with atomicAdd instead of the sorted gather (fast path, not bitwise: the order of
+  // the additions at a node follows the thread schedule). Off by default.
+  void set_atomic_spreading(bool on);
   void set_stage_timing(bool on);  // CUDA events around each stage
   CellStageTimes stage_times() const;  // synchronises
 

@@ -1,0 +1,186 @@
+// Coupled-step throughput on the GPU (issue 7, items 3 and 4): the paper's box (16 x 10 x 16 a0
+// at 16 nodes per radius = 256 x 160 x 256) with RBCs on a regular arrangement at phi = 0.41.
+//   usage: bench_gpu_coupled [section.key=value ...]     (overrides of the scene below)
+// Printed: the time per coupled step and its breakdown by stage (CUDA events, medians after
+// warm-up), the fluid-only step and a copy kernel in the same process, IBM throughput in
+// markers/s and elastic throughput in elements/s with their byte models, and the device memory
+// per lattice node and per membrane node measured with cudaMemGetInfo.
+//
+// Byte models (minimum DRAM/L2 traffic per item and call; FP64):
+//   fluid step with force, tau and u: 2*19*8 + 24 + 8 + 24 = 360 B/node
+//   membrane, per element: 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 read,
+//     3 forces 72 + lambda1,2, T1,2 32 written = 228 B; per edge (bending): 4 positions 96 +
+//     stencil 16 + cos/sin theta0 16 read, 4 forces 96 + theta 8 written = 232 B; per node
+//     gather: ~6 element + ~6 edge contributions 288 + CSR 48 read, 24 written = 360 B
+//   spreading (sorted gather), per marker: 64 contributions written (key 4, slot 4, D 8) 1024 B,
+//     radix sort of 64 (key, value) pairs (8 B) over ceil(bits/8) passes, read + write,
+//     the gather reading 64 (slot 4, D 8) 768 B; field writes counted per touched node (24 B)
+//   spreading (atomic), per marker: 64 x 3 read-modify-writes of 8 B = 1536 B
+//   node update, per marker and stage: 64 x 3 velocity reads 1536 B (RK4: 4 stages)
+#include <cuda_runtime.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "benchmarks/gpu_timing.cuh"
+#include "core/run/run_driver.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/units.hpp"
+#include "gpu/device_cell_system.hpp"
+#include "gpu/gpu_lbm_solver.hpp"
+
+using namespace rbc;
+
+namespace {
+
+constexpr int kWarm = 5, kRepeats = 7, kSteps = 10;
+
+const char* kScene = R"(name = "throughput_phi041"
+[domain]
+a0_nodes = 16
+H = 10.0
+Lx = 16.0
+Lz = 16.0
+[fluid]
+Re = 0.2
+tau0 = 1.0
+[shear]
+mode = "oscillatory"
+f_in = 1.0
+t_end = 1.0
+[cells]
+phi = 0.41
+shape = "rbc"
+mesh_level = 4
+law = "skalak"
+C = 100.0
+lambda = 5.0
+[output]
+vtk = false
+)";
+
+double free_bytes() {
+  std::size_t f = 0, t = 0;
+  RBC_CUDA_CHECK(cudaDeviceSynchronize());
+  RBC_CUDA_CHECK(cudaMemGetInfo(&f, &t));
+  return static_cast<double>(f);
+}
+
+struct Coupled {
+  FluidSolver& fluid;
+  gpu::DeviceCellSystem& cells;
+  WallSpeeds walls{0.01, -0.01};
+  void step() {
+    cells.spread_forces(fluid);
+    fluid.step(walls);
+    cells.advect(fluid, walls);
+    cells.update_viscosity(fluid);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string why;
+  if (!gpu::device_available(&why)) {
+    std::printf("bench_gpu_coupled: skipped, %s\n", why.c_str());
+    return 0;
+  }
+  std::vector<std::string> sets(argv + 1, argv + argc);
+  const scene::Scene s = scene::load_scene_text(kScene, "bench_gpu_coupled", sets);
+  const LatticeUnits u = derive_units(s);
+  const Grid& g = u.grid;
+  const double N = static_cast<double>(g.nodes());
+
+  const double mem0 = free_bytes();
+  auto fluid = gpu::make_lbm_solver(g, u.tau0);
+  run::initialise_at_rest(*fluid);
+  const double mem1 = free_bytes();
+  gpu::DeviceCellSystem cells(s, u);
+  const int M = cells.num_markers(), nc = cells.num_cells();
+  const int nn = M / nc;
+  Coupled c{*fluid, cells};
+
+  // Fluid-only step (no force, uniform tau) and the copy kernel, same footprint.
+  const double ms_copy = bench::time_copy16(static_cast<std::size_t>(2.0 * 19 * 8 * N), kSteps, kWarm, kRepeats);
+  const double copy_gbs = 2.0 * 19 * 8 * N / (ms_copy * 1e-3) * 1e-9;
+  const double ms_fluid = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
+                                             kSteps, kWarm, kRepeats);
+
+  // Coupled steps (the driver's order), gather spreading; then the breakdown with stage events.
+  const auto t_start = std::chrono::steady_clock::now();
+  cells.start(*fluid);
+  const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double ms_coupled = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
+                                               kSteps, kWarm, kRepeats);
+  const double mem2 = free_bytes();  // after the spreading buffers have grown
+  const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
+                                                    kSteps, 1, kRepeats);
+  cells.set_stage_timing(true);
+  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
+  const gpu::CellStageTimes st = cells.stage_times();
+  cells.set_stage_timing(false);
+  const double K = static_cast<double>(st.steps);
+  cells.set_atomic_spreading(true);
+  const double ms_coupled_atomic = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
+                                                      kSteps, kWarm, kRepeats);
+  cells.set_stage_timing(true);
+  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
+  const gpu::CellStageTimes sa = cells.stage_times();
+  cells.set_stage_timing(false);
+  cells.set_atomic_spreading(false);
+  const auto t_obs = std::chrono::steady_clock::now();
+  const run::CellObservables obs = cells.observe(*fluid, c.walls);
+  const double ms_obs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_obs).count();
+
+  // Models.
+  int bits = 1;
+  while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
+  const double passes = std::ceil(bits / 8.0);
+  const double B_spread = 1024 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
+  const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
+  const double B_membrane = ne * 228 + nd * 232 + static_cast<double>(M) * 360;
+  const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M;
+  const double card = 80e9;
+  const double markers_per_node = M / N;  // fixed phi and resolution
+  const double max_nodes = 0.95 * card / (per_node + per_marker * markers_per_node);
+
+  std::printf("\nGPU coupled step: %s, build: %s\n", gpu::device_description().c_str(), gpu::build_policy().c_str());
+  std::printf("scene: %dx%dx%d lattice (%.2f M nodes), %d cells x %d nodes = %d markers, phi = %.3f, lambda = %g, %s\n",
+              g.nx, g.ny, g.nz, N * 1e-6, nc, nn, M, s.phi, s.lambda, s.integrator.c_str());
+  std::printf("timing: CUDA events, %d warm-up, median of %d repeats of %d steps\n", kWarm, kRepeats, kSteps);
+  std::printf("  %-34s %10s %10s\n", "", "ms/step", "x fluid");
+  std::printf("  %-34s %10.4f %10s   (%.1f GB/s for %.0f B/node)\n", "copy16, same footprint", ms_copy, "-", copy_gbs,
+              2.0 * 19 * 8);
+  std::printf("  %-34s %10.4f %10.2f   (%.0f MLUPS, %.1f%% of copy)\n", "fluid only (no force, uniform tau)",
+              ms_fluid, 1.0, N / (ms_fluid * 1e-3) * 1e-6, 100 * ms_copy / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
+              ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
+  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
+              ms_coupled_atomic / ms_fluid);
+  std::printf("breakdown per step (stage events, %lld steps; gather | atomic):\n", st.steps);
+  auto line = [&](const char* name, double a, double b, double items, const char* unit, double bytes) {
+    std::printf("  %-22s %9.4f | %9.4f ms   %8.3g %s/s   model %6.0f B/item -> %7.1f GB/s\n", name, a / K, b / K,
+                items / (a / K * 1e-3), unit, bytes, bytes * items / (a / K * 1e-3) * 1e-9);
+  };
+  line("membrane (el+bend+vol)", st.membrane, sa.membrane, ne, "elements", B_membrane / ne);
+  std::printf("  %-22s %9.4f | %9.4f ms   %8.3g markers/s   model %4.0f | %4.0f B/marker -> %7.1f | %7.1f GB/s\n",
+              "spreading", st.spreading / K, sa.spreading / K, M / (st.spreading / K * 1e-3), B_spread, B_atomic,
+              B_spread * M / (st.spreading / K * 1e-3) * 1e-9, B_atomic * M / (sa.spreading / K * 1e-3) * 1e-9);
+  line("node update", st.node_update, sa.node_update, M, "markers", B_update);
+  std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", st.volume / K, sa.volume / K);
+  std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
+              "viscosity field", st.viscosity / K, sa.viscosity / K, cells.indicator_updates(), s_start);
+  std::printf("  %-22s %9.4f ms (one sample, host sums)\n", "observables", ms_obs);
+  std::printf("memory (cudaMemGetInfo): %.1f B per lattice node, %.1f B per membrane node; this scene %.2f GB\n",
+              per_node, per_marker, (mem0 - mem2) * 1e-9);
+  std::printf("largest scene on an 80 GB card at this phi and resolution: %.0f M lattice nodes (%.0f^3), %.0f cells\n",
+              max_nodes * 1e-6, std::cbrt(max_nodes), max_nodes * markers_per_node / nn);
+  std::printf("observables after the run: mu_sp %.4g, D %.4g (finite: %s)\n", obs.mu_sp, obs.taylor_D,
+              std::isfinite(obs.mu_sp) && std::isfinite(obs.taylor_D) ? "yes" : "NO");
+  return std::isfinite(obs.mu_sp) ? 0 : 1;
+}
