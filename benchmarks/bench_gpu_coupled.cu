@@ -98,17 +98,26 @@ int main(int argc, char** argv) {
   const double mem0 = free_bytes();
   auto fluid = gpu::make_lbm_solver(g, u.tau0);
   run::initialise_at_rest(*fluid);
+  const double mem_lbm = free_bytes();
+  const WallSpeeds walls{0.01, -0.01};
+  // Fluid-only step (no force, uniform tau) and the copy kernel, same footprint.
+  const double ms_copy = bench::time_copy16(static_cast<std::size_t>(2.0 * 19 * 8 * N), kSteps, kWarm, kRepeats);
+  const double copy_gbs = 2.0 * 19 * 8 * N / (ms_copy * 1e-3) * 1e-9;
+  const double ms_fluid = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(walls); },
+                                             kSteps, kWarm, kRepeats);
+  {  // the coupled fluid's per-node fields: force, tau, velocity (allocated by the cell stages anyway)
+    gpu::DeviceFluid* df = gpu::device_fluid(*fluid);
+    df->device_force_field();
+    if (s.lambda != 1.0) df->device_tau_field();
+    fluid->expect_macroscopic_every_step(true);
+    df->device_velocity();
+  }
   const double mem1 = free_bytes();
   gpu::DeviceCellSystem cells(s, u);
   const int M = cells.num_markers(), nc = cells.num_cells();
   const int nn = M / nc;
-  Coupled c{*fluid, cells};
+  Coupled c{*fluid, cells, walls};
 
-  // Fluid-only step (no force, uniform tau) and the copy kernel, same footprint.
-  const double ms_copy = bench::time_copy16(static_cast<std::size_t>(2.0 * 19 * 8 * N), kSteps, kWarm, kRepeats);
-  const double copy_gbs = 2.0 * 19 * 8 * N / (ms_copy * 1e-3) * 1e-9;
-  const double ms_fluid = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
-                                             kSteps, kWarm, kRepeats);
 
   // Coupled steps (the driver's order), gather spreading; then the breakdown with stage events.
   const auto t_start = std::chrono::steady_clock::now();
@@ -143,7 +152,7 @@ int main(int argc, char** argv) {
   const double B_spread = 1024 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
   const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
   const double B_membrane = ne * 228 + nd * 232 + static_cast<double>(M) * 360;
-  const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M;
+  const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M, per_node_lbm = (mem0 - mem_lbm) / N;
   const double card = 80e9;
   const double markers_per_node = M / N;  // fixed phi and resolution
   const double max_nodes = 0.95 * card / (per_node + per_marker * markers_per_node);
@@ -176,8 +185,9 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", st.viscosity / K, sa.viscosity / K, cells.indicator_updates(), s_start);
   std::printf("  %-22s %9.4f ms (one sample, host sums)\n", "observables", ms_obs);
-  std::printf("memory (cudaMemGetInfo): %.1f B per lattice node, %.1f B per membrane node; this scene %.2f GB\n",
-              per_node, per_marker, (mem0 - mem2) * 1e-9);
+  std::printf("memory (cudaMemGetInfo): %.1f B per lattice node (fluid alone %.1f), %.1f B per membrane node "
+              "(membrane, IBM and sort buffers); this scene %.2f GB\n",
+              per_node, per_node_lbm, per_marker, (mem0 - mem2) * 1e-9);
   std::printf("largest scene on an 80 GB card at this phi and resolution: %.0f M lattice nodes (%.0f^3), %.0f cells\n",
               max_nodes * 1e-6, std::cbrt(max_nodes), max_nodes * markers_per_node / nn);
   std::printf("observables after the run: mu_sp %.4g, D %.4g (finite: %s)\n", obs.mu_sp, obs.taylor_D,

@@ -9,12 +9,12 @@
 #include "gpu/device_buffer.hpp"
 #include "gpu/device_cell_system.hpp"
 #include "gpu/gpu_ibm.hpp"
+#include "gpu/gpu_indicator.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_membrane.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
 #include "reference/ibm_interpolation.hpp"
-#include "reference/interior_indicator.hpp"
 
 namespace rbc::gpu {
 
@@ -41,13 +41,6 @@ __global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restr
     __syncthreads();
   }
   if (threadIdx.x == 0) block_max[blockIdx.x] = s[0];
-}
-
-// tau[idx[k]] = val[k]: the nodes whose relaxation time the indicator rebuild changed.
-__global__ void scatter_kernel(const unsigned long long* __restrict__ idx, const double* __restrict__ val, int K,
-                               double* __restrict__ tau) {
-  const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k < K) tau[idx[k]] = val[k];
 }
 
 DeviceFluid& device_of(FluidSolver& fluid) {
@@ -103,12 +96,10 @@ struct DeviceCellSystem::Impl {
   membrane::MembraneReference ref;  // host copy: indicator, observables
   GpuMembrane membrane;
   GpuImmersedBoundary ibm;
-  reference::InteriorIndicator indicator;
+  GpuInteriorIndicator indicator;
   int nc, M;
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
-  DeviceBuffer<double> block_max, tau_val;
-  DeviceBuffer<unsigned long long> tau_idx;
-  std::vector<double> tau;  // host mirror of the tau field (reference::update_relaxation_times)
+  DeviceBuffer<double> block_max;
   double updates = 0;
   bool atomic = false;
   long long timed_steps = 0;
@@ -118,7 +109,7 @@ struct DeviceCellSystem::Impl {
       : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
         bound(s.indicator_bound), volume_constraint(s.volume_constraint),
         integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4), ref(c.reference),
-        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid),
+        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh),
         nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())) {
     reference::check_markers_in_channel(g, c.X);
     X.upload(c.X);
@@ -155,7 +146,7 @@ std::vector<std::string> DeviceCellSystem::stage_lines() const {
                 "device; observables from downloaded node state at samples",
                 d_->nc, d_->M, d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
                 d_->volume_constraint ? ", volume projection" : "",
-                has_viscosity_contrast() ? ", indicator rebuilt on the host and tau written on the device" : "");
+                has_viscosity_contrast() ? ", indicator and tau field" : "");
   return {b};
 }
 
@@ -213,21 +204,7 @@ bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
       return false;
     }
   }
-  d.indicator.update(d.ref.mesh, d.host_nodes());
-  if (d.tau.size() != d.g.nodes()) d.tau.assign(d.g.nodes(), d.tau0);
-  reference::update_relaxation_times(d.indicator, d.tau0, d.lambda, d.tau);
-  // Only the nodes the last two rebuilds touched changed (update_relaxation_times' rule).
-  std::vector<unsigned long long> idx;
-  for (const auto* l : {&d.indicator.previously_touched(), &d.indicator.touched()}) idx.insert(idx.end(), l->begin(), l->end());
-  std::vector<double> val(idx.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) val[k] = d.tau[idx[k]];
-  d.tau_idx.upload(idx);
-  d.tau_val.upload(val);
-  if (!idx.empty()) {
-    scatter_kernel<<<blocks(static_cast<long long>(idx.size())), kBlock>>>(d.tau_idx.data(), d.tau_val.data(),
-                                                                          static_cast<int>(idx.size()), tau_field);
-    RBC_CUDA_CHECK_LAUNCH();
-  }
+  d.indicator.update(d.X.data(), d.nc, d.tau0, d.lambda, tau_field);
   RBC_CUDA_CHECK(cudaMemcpy(d.X_ind.data(), d.X.data(), d.M * sizeof(Vec3), cudaMemcpyDeviceToDevice));
   d.updates += 1;
   d.clock.end(kViscosity);

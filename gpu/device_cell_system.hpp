@@ -4,10 +4,9 @@
 //   spread_forces   x/a0 -> membrane forces (gpu_membrane) -> F = Gs a0 f -> sorted-gather
 //                   spreading into the fluid's device force field (gpu_ibm)
 //   advect          RK4 / Euler node update on the fluid's device velocity, volume projection
-//   update_viscosity  the largest node displacement since the last rebuild (device reduction);
-//                   when it passes the bound, the indicator is rebuilt (host code of
-//                   reference/interior_indicator, on the downloaded positions) and the changed
-//                   tau values are written into the fluid's device tau field
+//   update_viscosity  the largest node displacement since the last rebuild (device reduction,
+//                   one value per block back to the host); when it passes the bound, the
+//                   indicator and the tau field are rebuilt on the device (gpu_indicator)
 //   observe         (at sample times) node velocities interpolated on the device; the
 //                   stresslet, ellipsoid and tension sums are reference::summarize_cells on the
 //                   downloaded node state, so the observables are the reference's arithmetic.

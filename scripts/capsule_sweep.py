@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """Run a list of capsule cases and collect their steady observables into one CSV (issue 6).
 
-usage: scripts/capsule_sweep.py CASES OUT.csv [--jobs N] [--exe PATH]
+usage: scripts/capsule_sweep.py CASES OUT.csv [--jobs N] [--exe PATH] [--backend reference|gpu] [--runs DIR]
 
 CASES is a text file, one case per line: a tag, then `section.key=value` overrides of
 data/scenes/capsule_shear.toml (or `scene=PATH` to start from another scene), e.g.
     nh_ca0.1  cells.Ca0=0.1 shear.t_end=8
 Blank lines and lines starting with # are skipped. Each case runs on one thread
-(--threads 1, so wall times compare) into runs/sweep/<tag>; N cases run at once.
+(--threads 1, so wall times compare) into runs/sweep/<tag> (or DIR/<tag>); N cases run at once.
+With --backend gpu the cases run on the CUDA solver (one at a time is best: they share the card).
 
 Steady values are the means over the last unit of strain; `drift` is the change of D between
 the last two units of strain (how far from steady the run still is). phi = (4/3 pi a0^3) /
@@ -24,7 +25,7 @@ import sys
 import tomllib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "t_end", "steps",
+FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "backend", "t_end", "steps",
           "wall_seconds", "phi", "taylor_D", "drift", "theta_over_pi", "a_max", "mu_sp",
           "mu_sp_over_phi", "N1", "N2"]
 
@@ -45,7 +46,7 @@ def window_mean(rows, key, t0, t1):
     return sum(v) / len(v) if v else float("nan")
 
 
-def run_case(exe, tag, sets):
+def run_case(exe, tag, sets, backend="reference", runs=None):
     scene = os.path.join(ROOT, "data/scenes/capsule_shear.toml")
     overrides = []
     for s in sets:
@@ -53,8 +54,8 @@ def run_case(exe, tag, sets):
             scene = os.path.join(ROOT, s.split("=", 1)[1])
         else:
             overrides += ["--set", s]
-    out = os.path.join(ROOT, "runs/sweep", tag)
-    cmd = [exe, "run", scene, *overrides, "--threads", "1", "--quiet", "--out", out]
+    out = os.path.join(runs or os.path.join(ROOT, "runs/sweep"), tag)
+    cmd = [exe, "run", scene, *overrides, "--threads", "1", "--backend", backend, "--quiet", "--out", out]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{tag}: exit {p.returncode}: {p.stderr.strip()}")
@@ -72,7 +73,7 @@ def run_case(exe, tag, sets):
     return {
         "tag": tag, "law": cells.get("law"), "C": cells.get("C"), "Ca0": cells.get("Ca0"),
         "lambda": cells.get("lambda"), "a0_nodes": a0, "mesh_level": cells.get("mesh_level"),
-        "Re": sc.get("fluid", {}).get("Re"), "t_end": t_end, "steps": j["steps"],
+        "Re": sc.get("fluid", {}).get("Re"), "backend": j["backend"], "t_end": t_end, "steps": j["steps"],
         "wall_seconds": round(j["wall_seconds"], 1), "phi": f"{phi:.6g}",
         "taylor_D": f"{D:.6f}", "drift": f"{D - D_prev:.2e}",
         "theta_over_pi": f"{window_mean(rows, 'theta', t_end - 1, t_end) / math.pi:.5f}",
@@ -89,11 +90,13 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/release/apps/rbcrheo"))
+    ap.add_argument("--backend", default="reference", choices=["reference", "gpu"])
+    ap.add_argument("--runs", default=None, help="run directories go under DIR (default runs/sweep)")
     a = ap.parse_args()
     cases = parse_cases(a.cases)
     results = {}
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        futs = {ex.submit(run_case, a.exe, tag, sets): tag for tag, sets in cases}
+        futs = {ex.submit(run_case, a.exe, tag, sets, a.backend, a.runs): tag for tag, sets in cases}
         for f in cf.as_completed(futs):
             tag = futs[f]
             try:
