@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/cells/inertia.hpp"
+#include "core/cells/observable_sums.hpp"
 #include "core/membrane/volume_constraint.hpp"
 #include "reference/membrane_volume.hpp"
 
@@ -28,7 +29,7 @@ void nodal_area_normal(const membrane::MembraneReference& ref, const std::vector
   for (long g = 0; g < static_cast<long>(av.size()); ++g) {
     const Tri& t = ref.mesh.elements[g % ne];
     const Vec3* xc = x.data() + (g / ne) * nn;
-    av[g] = 0.5 * cross(xc[t.v[1]] - xc[t.v[0]], xc[t.v[2]] - xc[t.v[0]]);
+    av[g] = cells::element_area_vector(xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
   }
   const membrane::Csr& ie = ref.topology.node_elements;
   area.assign(static_cast<size_t>(nc) * nn, 0.0);
@@ -37,15 +38,10 @@ void nodal_area_normal(const membrane::MembraneReference& ref, const std::vector
   for (long g = 0; g < static_cast<long>(area.size()); ++g) {
     const long c = g / nn;
     const int i = static_cast<int>(g % nn);
-    double s = 0.0;
-    Vec3 m{};
-    for (int j = ie.offset[i]; j < ie.offset[i + 1]; ++j) {
-      const Vec3 a = av[c * ne + ie.entry[j] / 3];
-      s += norm(a);
-      m += a;
-    }
-    area[g] = s / 3.0;
-    normal[g] = (1.0 / norm(m)) * m;
+    cells::NodalAreaNormal an;
+    for (int j = ie.offset[i]; j < ie.offset[i + 1]; ++j) an.add(av[c * ne + ie.entry[j] / 3]);
+    area[g] = an.area();
+    normal[g] = an.normal();
   }
 }
 
@@ -120,13 +116,10 @@ std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector
   std::vector<CellTensions> out(nc);
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nc; ++c) {
-    double a = 0, t1 = 0, ti = 0;
-    for (size_t g = static_cast<size_t>(c) * num_elements; g < static_cast<size_t>(c + 1) * num_elements; ++g) {
-      a += element_area[g];
-      t1 += element_area[g] * T1[g];
-      ti += element_area[g] * T_iso[g];
-    }
-    out[c] = {t1 / a, ti / a};
+    cells::TensionSums t;
+    for (size_t g = static_cast<size_t>(c) * num_elements; g < static_cast<size_t>(c + 1) * num_elements; ++g)
+      t.add(element_area[g], T1[g], T_iso[g]);
+    out[c] = {t.mean_T1(), t.mean_T_iso()};
   }
   return out;
 }
@@ -141,11 +134,18 @@ run::CellObservables summarize_cells(const membrane::MembraneReference& ref, con
   for (std::size_t i = 0; i < F.size(); ++i) q[i] = (1.0 / area[i]) * F[i];  // load per area
   std::vector<Sym3> S;
   cell_stresslets(ref, X, q, v, k.mu0, k.lambda, S);
-  const ParticleStress P = particle_stress(S, k.box_volume, k.mu0, k.gamma_dot0);
   const auto shapes = cell_shapes(ref.mesh, X);
   std::vector<double> Ae;
   element_areas(ref.mesh, X, Ae);
   const auto T = cell_mean_tensions(ref.topology.num_elements, T1, T_iso, Ae);
+  return combine_cells(S, shapes, T, k);
+}
+
+run::CellObservables combine_cells(const std::vector<Sym3>& S, const std::vector<cells::EquivalentEllipsoid>& shapes,
+                                   const std::vector<CellTensions>& T, const ObservableScales& k) {
+  if (S.size() != shapes.size() || T.size() != shapes.size())
+    throw std::invalid_argument("combine_cells: S, shapes and T must have one entry per cell");
+  const ParticleStress P = particle_stress(S, k.box_volume, k.mu0, k.gamma_dot0);
   run::CellObservables o{P.rheology.mu_sp, P.rheology.N1, P.rheology.N2, 0, 0, 0, 0, 0};
   for (std::size_t c = 0; c < shapes.size(); ++c) {
     o.taylor_D += shapes[c].D;

@@ -62,4 +62,11 @@ run::CellObservables summarize_cells(const membrane::MembraneReference& ref, con
                                      const std::vector<double>& T1, const std::vector<double>& T_iso,
                                      const ObservableScales& k);
 
+// The per-cell -> suspension tail of summarize_cells (also called by gpu::GpuObservables on its
+// downloaded per-cell results): particle stress of the S_c in cell order, then the means over the
+// cells of D, a_max / a0, theta, T1, T_iso (cell order, divided by the number of cells).
+run::CellObservables combine_cells(const std::vector<cells::Sym3>& S,
+                                   const std::vector<cells::EquivalentEllipsoid>& shapes,
+                                   const std::vector<CellTensions>& T, const ObservableScales& k);
+
 }  // namespace rbc::reference

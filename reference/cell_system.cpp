@@ -4,8 +4,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "core/membrane/evans_fung.hpp"
-#include "core/membrane/icosphere.hpp"
+#include "core/cells/cell_placement.hpp"
 #include "core/membrane/membrane_parameters.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/ibm_interpolation.hpp"
@@ -14,13 +13,6 @@
 namespace rbc::reference {
 
 namespace {
-
-membrane::TriMesh reference_shape(const scene::Scene& s) {
-  if (s.shape == "sphere") return membrane::make_icosphere(s.mesh_level, 1.0);
-  membrane::EvansFungShape shape;
-  shape.max_thickness = 0.5;  // paper II.A: maximum thickness a0/2 (docs/decisions.md, 15)
-  return membrane::make_rbc_mesh(s.mesh_level, shape);
-}
 
 membrane::MembraneParameters parameters(const scene::Scene& s, const LatticeUnits& u) {
   membrane::MembraneParameters p;
@@ -32,22 +24,9 @@ membrane::MembraneParameters parameters(const scene::Scene& s, const LatticeUnit
 
 }  // namespace
 
-std::vector<Vec3> place_cell(const membrane::TriMesh& mesh, const scene::Scene& s, const LatticeUnits& u) {
-  const double a0 = u.a0, t = s.tilt * M_PI / 180.0;
-  const Vec3 centre{0.5 * u.grid.nx + s.x * a0, 0.5 * u.grid.ny + s.y * a0, 0.5 * u.grid.nz + s.z * a0};
-  std::vector<Vec3> X(mesh.x.size());
-  for (std::size_t i = 0; i < X.size(); ++i) {
-    const Vec3 m = mesh.x[i];
-    const Vec3 r{m.x, m.z, -m.y};  // rotation by -90 deg about x: mesh axis z -> lab y
-    const Vec3 q{r.x, r.y * std::cos(t) - r.z * std::sin(t), r.y * std::sin(t) + r.z * std::cos(t)};
-    X[i] = centre + a0 * q;
-  }
-  return X;
-}
-
 CellSetup make_cell_setup(const scene::Scene& s, const LatticeUnits& u) {
-  CellSetup c{membrane::make_membrane_reference(reference_shape(s)), parameters(s, u), {}};
-  c.X = place_cell(c.reference.mesh, s, u);
+  CellSetup c{membrane::make_membrane_reference(cells::reference_shape(s)), parameters(s, u), {}};
+  c.X = cells::place_cells(c.reference.mesh, cells::scene_cell_poses(s, u, c.reference.mesh), u.a0);
   return c;
 }
 

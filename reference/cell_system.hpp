@@ -67,8 +67,4 @@ class CellSystem final : public run::CellStages {
   double indicator_updates_ = 0;
 };
 
-// The cell's nodes placed in the box: centre at the box centre + (x, y, z) a0, the RBC axis
-// along y, then rotated by `tilt` about x (a proper rotation: the mesh stays outward-oriented).
-std::vector<Vec3> place_cell(const membrane::TriMesh& mesh, const scene::Scene& s, const LatticeUnits& u);
-
 }  // namespace rbc::reference

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/cells/observable_sums.hpp"
 #include "core/membrane/bending_li2005.hpp"
 #include "core/membrane/neo_hookean.hpp"
 #include "core/membrane/skalak.hpp"
@@ -170,7 +171,7 @@ double MembraneMechanics::bending_energy(const std::vector<Vec3>& x) {
 
 std::vector<double> MembraneMechanics::T_iso() const {
   std::vector<double> t(T1_.size());
-  for (size_t e = 0; e < t.size(); ++e) t[e] = 0.5 * (T1_[e] + T2_[e]);
+  for (size_t e = 0; e < t.size(); ++e) t[e] = cells::isotropic_tension(T1_[e], T2_[e]);
   return t;
 }
 

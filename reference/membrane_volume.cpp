@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "core/membrane/cell_centroid.hpp"
 #include "core/membrane/volume_constraint.hpp"
 
 namespace rbc::reference {
 
 using membrane::Tri;
 
-Vec3 cell_centroid(const Vec3* x, int nn) {
-  Vec3 s{};
-  for (int i = 0; i < nn; ++i) s += x[i];
-  return (1.0 / nn) * s;
-}
+Vec3 cell_centroid(const Vec3* x, int nn) { return membrane::cell_centroid(x, nn); }  // shared with the GPU
 
 double cell_volume(const membrane::TriMesh& mesh, const Vec3* x) {
   const int ne = mesh.num_elements();

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
 
 namespace rbc {
@@ -85,15 +86,12 @@ LatticeUnits derive_units(const scene::Scene& s) {
       << " VTK snapshots; allowed: vtk_interval >= t_end/10000 = " << s.t_end / 10000;
     throw InputError(o.str());
   }
-  if (s.count == 0 && s.phi > 0) {
-    o << "scene key cells.phi = " << s.phi
-      << ": placing cells from a volume fraction is not in this version yet (issue 7); allowed: phi = 0 with "
-         "cells.count = 1";
-    throw InputError(o.str());
-  }
-  if (s.count > 1) {
-    o << "scene key cells.count = " << s.count << ": several cells are not in this version yet (issue 7); allowed 0 or 1";
-    throw InputError(o.str());
+  if (s.count > 1 || s.phi > 0) {
+    // Several cells (docs/scenes.md, "Several cells"): the same placement the solvers use, so a
+    // scene whose cells do not fit fails here, before anything is written.
+    const membrane::TriMesh ref = cells::reference_shape(s);
+    const auto poses = cells::scene_cell_poses(s, u, ref);
+    (void)poses;
   }
   if (s.count == 1) {
     // The cell (radius a0, plus the 2-node IBM support) must fit between the walls.
@@ -144,6 +142,16 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
     row("Gs [lattice]", u.Gs, "mu0 gamma_dot0 a0 / Ca0");
     row("kb / (Gs a0^2)", u.kb_star, "from kb, Gs, a0 [SI]");
     row("membrane stiffness / step", u.membrane_stiffness_per_step, "Gs dt / (mu0 dx)");
+    if (s.count > 1 || s.phi > 0) {
+      const membrane::TriMesh ref = cells::reference_shape(s);
+      const double V = cells::reference_volume(ref);
+      const int N = cells::requested_cells(s, u, V);
+      const auto A = cells::plan_arrangement(s, u, cells::placed_half_extents(ref), N);
+      const double a0 = u.a0;
+      row("cells", N, "count, or round(phi V_box / V_cell)");
+      row("volume fraction", N * V * a0 * a0 * a0 / double(u.grid.nodes()), "N V_cell / V_box");
+      o << "  arrangement: " << A.describe() << "\n";
+    }
   }
   for (const auto& w : u.warnings) o << "  warning: " << w << "\n";
   return o.str();

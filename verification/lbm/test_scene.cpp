@@ -107,7 +107,7 @@ TEST(Units, RefusesUnstableOrIllPosedCombinations) {
   EXPECT_TRUE(contains(msg("[fluid]\nRe = 90.0\ntau0 = 2.0\n[domain]\na0_nodes = 2\n"), "wall Mach number"));
   EXPECT_TRUE(contains(msg("[domain]\nLx = 1.1\na0_nodes = 4\n"), "domain.Lx = 1.1"));
   EXPECT_TRUE(contains(msg("[shear]\nsamples_per_period = 100000\nf_in = 50.0\n"), "shear.samples_per_period"));
-  EXPECT_TRUE(contains(msg("[cells]\nphi = 0.1\n"), "cells.phi"));
+  EXPECT_TRUE(contains(msg("[cells]\nphi = 0.6\n"), "cells.phi"));  // more than fit the box
   EXPECT_TRUE(contains(msg("[cells]\ncount = 1\ny = 4.5\n"), "cells.y = 4.5"));
 }
 
