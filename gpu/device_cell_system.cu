@@ -2,6 +2,7 @@
 // the order of the stages are those of reference/cell_system.cpp; the stages are gpu_membrane
 // and gpu_ibm; the observables are reference::summarize_cells on downloaded node state.
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <stdexcept>
 
@@ -12,6 +13,8 @@
 #include "gpu/gpu_indicator.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_membrane.hpp"
+#include "gpu/gpu_observables.hpp"
+#include "core/ibm/marker_check.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
 #include "reference/ibm_interpolation.hpp"
@@ -41,6 +44,12 @@ __global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restr
     __syncthreads();
   }
   if (threadIdx.x == 0) block_max[blockIdx.x] = s[0];
+}
+
+// Smallest index of a marker outside the channel (ibm::marker_in_channel), or INT_MAX.
+__global__ void first_marker_outside(const Vec3* __restrict__ X, int M, int ny, int* __restrict__ first) {
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m < M && !ibm::marker_in_channel(X[m], ny)) atomicMin(first, m);
 }
 
 DeviceFluid& device_of(FluidSolver& fluid) {
@@ -93,13 +102,14 @@ struct DeviceCellSystem::Impl {
   double a0, Gs, mu0, gamma_dot0, lambda, tau0, bound;
   bool volume_constraint;
   NodeIntegrator integrator;
-  membrane::MembraneReference ref;  // host copy: indicator, observables
   GpuMembrane membrane;
   GpuImmersedBoundary ibm;
   GpuInteriorIndicator indicator;
+  GpuObservables observables;
   int nc, M;
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
   DeviceBuffer<double> block_max;
+  DeviceBuffer<int> first_outside;
   double updates = 0;
   bool atomic = false;
   long long timed_steps = 0;
@@ -108,14 +118,29 @@ struct DeviceCellSystem::Impl {
   Impl(const scene::Scene& s, const LatticeUnits& u, reference::CellSetup c)
       : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
         bound(s.indicator_bound), volume_constraint(s.volume_constraint),
-        integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4), ref(c.reference),
-        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh),
+        integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
+        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh), observables(c.reference),
         nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())) {
     reference::check_markers_in_channel(g, c.X);
     X.upload(c.X);
     X_ind.upload(c.X);
     x_a0.resize(M), f.resize(M), F.resize(M), v.resize(M);
     block_max.resize(blocks(M));
+    first_outside.resize(1);
+  }
+
+  // The reference's check_markers_in_channel after every node update, on the device: 4 bytes back.
+  void check_markers() {
+    const int none = INT_MAX;
+    RBC_CUDA_CHECK(cudaMemcpy(first_outside.data(), &none, sizeof(int), cudaMemcpyHostToDevice));
+    first_marker_outside<<<blocks(M), kBlock>>>(X.data(), M, g.ny, first_outside.data());
+    RBC_CUDA_CHECK_LAUNCH();
+    int m = none;
+    RBC_CUDA_CHECK(cudaMemcpy(&m, first_outside.data(), sizeof(int), cudaMemcpyDeviceToHost));
+    if (m == none) return;
+    Vec3 p;
+    RBC_CUDA_CHECK(cudaMemcpy(&p, X.data() + m, sizeof(Vec3), cudaMemcpyDeviceToHost));
+    ibm::throw_marker_outside(static_cast<std::size_t>(m), p.y, g.ny);
   }
 
   void scale(const Vec3* in, double k, Vec3* out) {
@@ -186,6 +211,7 @@ void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
     d.scale(d.x_a0.data(), d.a0, d.X.data());
     d.clock.end(kVolume);
   }
+  d.check_markers();
 }
 
 bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
@@ -214,16 +240,8 @@ bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
 run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpeeds& walls) {
   Impl& d = *d_;
   d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
-  std::vector<Vec3> X, F, v;
-  d.X.download(X);
-  d.F.download(F);
-  d.v.download(v);
-  reference::check_markers_in_channel(d.g, X);
-  const std::vector<double> T1 = d.membrane.T1(), T2 = d.membrane.T2();
-  std::vector<double> T_iso(T1.size());
-  for (std::size_t e = 0; e < T1.size(); ++e) T_iso[e] = 0.5 * (T1[e] + T2[e]);  // as MembraneMechanics::T_iso
   const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
-  return reference::summarize_cells(d.ref, X, F, v, T1, T_iso, k);
+  return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
 }
 
 void DeviceCellSystem::set_atomic_spreading(bool on) { d_->atomic = on; }

@@ -7,12 +7,12 @@
 //   update_viscosity  the largest node displacement since the last rebuild (device reduction,
 //                   one value per block back to the host); when it passes the bound, the
 //                   indicator and the tau field are rebuilt on the device (gpu_indicator)
-//   observe         (at sample times) node velocities interpolated on the device; the
-//                   stresslet, ellipsoid and tension sums are reference::summarize_cells on the
-//                   downloaded node state, so the observables are the reference's arithmetic.
+//   observe         (at sample times) node velocities interpolated on the device; stresslets,
+//                   volume moments and tension sums per cell on the device (gpu_observables);
+//                   the per-cell results come back and are combined by the reference's code.
 // Same orchestration and scalings as reference::CellSystem, so the verification build gives
 // the reference's time series bit for bit (verification/gpu/test_gpu_coupled.cpp).
-// The markers are checked against the channel at every sample (the reference checks every step).
+// The markers are checked against the channel after every node update, as in the reference.
 #include <memory>
 #include <string>
 #include <vector>
