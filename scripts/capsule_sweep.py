@@ -22,7 +22,10 @@ import math
 import os
 import subprocess
 import sys
-import tomllib
+try:
+    import tomllib
+except ImportError:  # Python < 3.11: the resolved scene.toml is flat "key = value" sections
+    tomllib = None
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "backend", "t_end", "steps",
@@ -39,6 +42,25 @@ def parse_cases(path):
         tag, *sets = line.split()
         cases.append((tag, sets))
     return cases
+
+
+def load_toml(path):
+    if tomllib:
+        return tomllib.load(open(path, "rb"))
+    out, sec = {}, None
+    for line in open(path):
+        line = line.split("#", 1)[0].strip()
+        if line.startswith("[") and line.endswith("]"):
+            sec = out.setdefault(line[1:-1], {})
+        elif "=" in line:
+            k, v = (t.strip() for t in line.split("=", 1))
+            v = v.strip('"')
+            try:
+                v = float(v) if any(c in v for c in ".e") else int(v)
+            except ValueError:
+                pass
+            (sec if sec is not None else out)[k] = v
+    return out
 
 
 def window_mean(rows, key, t0, t1):
@@ -61,7 +83,7 @@ def run_case(exe, tag, sets, backend="reference", runs=None):
         raise RuntimeError(f"{tag}: exit {p.returncode}: {p.stderr.strip()}")
     j = json.load(open(os.path.join(out, "summary.json")))
     rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
-    sc = tomllib.load(open(os.path.join(out, "scene.toml"), "rb"))  # the resolved scene
+    sc = load_toml(os.path.join(out, "scene.toml"))  # the resolved scene
     t_end = float(rows[-1]["t"])
     lat = j["lattice"]
     a0 = lat["a0_nodes"]
