@@ -76,14 +76,16 @@ struct Run {
   long long steps;
 };
 
-Run run(const char* text, bool gpu, const std::string& dir) {
+Run run(const char* text, bool gpu, const std::string& dir, bool atomic = false) {
   const auto s = scene::load_scene_text(text, "coupled");
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
   std::unique_ptr<run::CellStages> cells;
   if (gpu) {
     solver = gpu::make_lbm_solver(u.grid, u.tau0);
-    cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
+    auto dev = std::make_unique<gpu::DeviceCellSystem>(s, u);
+    dev->set_atomic_spreading(atomic);
+    cells = std::move(dev);
   } else {
     solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
     cells = std::make_unique<reference::CellSystem>(s, u);
@@ -111,6 +113,22 @@ std::vector<std::vector<double>> parse(const std::string& csv) {
   return rows;
 }
 
+// Columns taylor_D (6) and mu_sp (3): max |a - b| relative to each column's largest |b|.
+void max_rel_differences(const std::string& csv_a, const std::string& csv_b, double& dD, double& dmu) {
+  const auto a = parse(csv_a), b = parse(csv_b);
+  ASSERT_EQ(a.size(), b.size());
+  double maxD = 0, maxmu = 0;
+  dD = dmu = 0;
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    dD = std::max(dD, std::fabs(a[r][6] - b[r][6]));
+    dmu = std::max(dmu, std::fabs(a[r][3] - b[r][3]));
+    maxD = std::max(maxD, std::fabs(b[r][6]));
+    maxmu = std::max(maxmu, std::fabs(b[r][3]));
+  }
+  dD /= maxD;
+  dmu /= maxmu;
+}
+
 void compare_runs(const char* text, const std::string& name) {
   const std::string base = testing::TempDir() + "gpu_coupled_" + name;
   const Run ref = run(text, false, base + "_ref"), dev = run(text, true, base + "_gpu");
@@ -122,23 +140,20 @@ void compare_runs(const char* text, const std::string& name) {
                 ref.steps, dev.csv == ref.csv ? "yes" : "NO");
     return;
   }
-  // Fast build: columns taylor_D (6) and mu_sp (3); relative to each column's largest magnitude.
-  const auto a = parse(dev.csv), b = parse(ref.csv);
-  ASSERT_EQ(a.size(), b.size());
-  double dD = 0, dmu = 0, maxD = 0, maxmu = 0;
-  for (std::size_t r = 0; r < a.size(); ++r) {
-    dD = std::max(dD, std::fabs(a[r][6] - b[r][6]));
-    dmu = std::max(dmu, std::fabs(a[r][3] - b[r][3]));
-    maxD = std::max(maxD, std::fabs(b[r][6]));
-    maxmu = std::max(maxmu, std::fabs(b[r][3]));
+  // Fast build: gather spreading, then atomic spreading (issue 7: its effect over a full run).
+  for (const bool atomic : {false, true}) {
+    const Run d = atomic ? run(text, true, base + "_gpu_atomic", true) : dev;
+    double dD, dmu;
+    max_rel_differences(d.csv, ref.csv, dD, dmu);
+    std::printf("[coupled, fast build%s] %s: %lld steps, max rel difference taylor_D %.3e, mu_sp %.3e\n",
+                atomic ? ", atomic spreading" : "", name.c_str(), ref.steps, dD, dmu);
+    // FMA contraction (and, with atomics, the order of the additions at a node) changes each
+    // rounding by <= 0.5 ulp; the coupled dynamics is dissipative and smooth over these 2,000
+    // steps, so differences stay near 1e-13; 1e-8 is far below the discretisation error of D
+    // (several percent at a0 = 4, docs/accuracy.md).
+    EXPECT_LE(dD, 1e-8) << (atomic ? "atomic" : "gather");
+    EXPECT_LE(dmu, 1e-8) << (atomic ? "atomic" : "gather");
   }
-  std::printf("[coupled, fast build] %s: %lld steps, max rel difference taylor_D %.3e, mu_sp %.3e\n", name.c_str(),
-              ref.steps, dD / maxD, dmu / maxmu);
-  // FMA contraction changes each rounding by <= 0.5 ulp; the coupled dynamics is dissipative and
-  // smooth over these 2,000 steps, so differences stay near 1e-13; 1e-8 is far below the
-  // discretisation error of D (several percent at a0 = 4, docs/accuracy.md).
-  EXPECT_LE(dD / maxD, 1e-8);
-  EXPECT_LE(dmu / maxmu, 1e-8);
 }
 
 }  // namespace
