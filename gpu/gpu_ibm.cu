@@ -202,28 +202,28 @@ void GpuImmersedBoundary::interpolate_velocities(const std::vector<double>& u, c
 
 void GpuImmersedBoundary::spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
                                         std::vector<double>& field) {
-  if (F.size() != X.size()) throw std::invalid_argument("spread: F.size() != X.size()");
-  ibm::check_markers_in_channel(g_, X);
-  const int M = marker_count(X.size());
-  d_->h_X.upload(X);
-  d_->h_F.upload(F);
-  d_->h_field.resize(3 * g_.nodes());
-  spread(d_->h_X.data(), d_->h_F.data(), M, d_->h_field.data(), Clear::all);
-  d_->h_field.download(field);
-  d_->record = Impl::Record::none;  // the record refers to the staging field: next device call clears all
+  spread_host(X, F, field, false);
 }
 
 void GpuImmersedBoundary::spread_forces_atomic(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
                                                std::vector<double>& field) {
+  spread_host(X, F, field, true);
+}
+
+void GpuImmersedBoundary::spread_host(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
+                                      std::vector<double>& field, bool atomic) {
   if (F.size() != X.size()) throw std::invalid_argument("spread: F.size() != X.size()");
   ibm::check_markers_in_channel(g_, X);
   const int M = marker_count(X.size());
   d_->h_X.upload(X);
   d_->h_F.upload(F);
   d_->h_field.resize(3 * g_.nodes());
-  spread_atomic(d_->h_X.data(), d_->h_F.data(), M, d_->h_field.data(), Clear::all);
+  if (atomic)
+    spread_atomic(d_->h_X.data(), d_->h_F.data(), M, d_->h_field.data(), Clear::all);
+  else
+    spread(d_->h_X.data(), d_->h_F.data(), M, d_->h_field.data(), Clear::all);
   d_->h_field.download(field);
-  d_->record = Impl::Record::none;
+  d_->record = Impl::Record::none;  // the record refers to the staging field: next device call clears all
 }
 
 void GpuImmersedBoundary::advance_markers(const std::vector<double>& u, const WallSpeeds& walls,

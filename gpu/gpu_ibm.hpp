@@ -77,6 +77,7 @@ class GpuImmersedBoundary {
   std::vector<std::size_t> touched_nodes() const;
 
  private:
+  void spread_host(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field, bool atomic);
   struct Impl;
   Grid g_;
   std::unique_ptr<Impl> d_;
