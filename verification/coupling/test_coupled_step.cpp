@@ -41,14 +41,26 @@ tilt = 30.0
 vtk = false
 )";
 
-std::string run_to_text(int threads, const std::string& dir) {
+// Three RBCs (an odd count) side by side in x, 2 dx apart (core/cells/cell_placement.hpp).
+const std::vector<std::string> kThreeCells = {"cells.count=3", "domain.Lx=7.5", "domain.Lz=2.5", "cells.tilt=0"};
+
+std::string run_to_text(int threads, const std::string& dir, const std::vector<std::string>& sets = {},
+                        std::vector<double>* volumes = nullptr) {
   omp_set_num_threads(threads);
-  const auto s = scene::load_scene_text(kScene, "coupled");
+  const auto s = scene::load_scene_text(kScene, "coupled", sets);
   const auto u = derive_units(s);
   reference::LbmSolver solver(u.grid, u.tau0);
   run::initialise_at_rest(solver);
   reference::CellSystem cells(s, u);
   run::run_scene(s, u, solver, {dir, threads, false}, &cells);
+  if (volumes) {  // each cell's volume / V0 at the end
+    const int nn = cells.reference_mesh().topology.num_nodes;
+    std::vector<Vec3> xa(cells.nodes().size());
+    for (std::size_t i = 0; i < xa.size(); ++i) xa[i] = (1.0 / u.a0) * cells.nodes()[i];
+    for (int c = 0; c < cells.num_cells(); ++c)
+      volumes->push_back(reference::cell_volume(cells.reference_mesh().mesh, xa.data() + c * nn) /
+                         cells.reference_mesh().volume0);
+  }
   std::ifstream in(dir + "/timeseries.csv");
   std::stringstream b;
   b << in.rdbuf();
@@ -65,6 +77,22 @@ TEST(CoupledStep, TimeSeriesBitwiseIdenticalOnOneAndTwoThreads) {
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_GT(a.size(), 200u);
   EXPECT_EQ(a, b);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+}
+
+// Several cells: the same determinism, and every cell keeps its volume (the projection runs per
+// cell; tolerance as in VolumeConstraintHoldsDuringShear).
+TEST(CoupledStep, ThreeCellsBitwiseIdenticalOnOneAndTwoThreadsAndKeepTheirVolumes) {
+  const std::string d1 = (fs::temp_directory_path() / "rbc_coupled3_1").string();
+  const std::string d2 = (fs::temp_directory_path() / "rbc_coupled3_2").string();
+  std::vector<double> V;
+  const std::string a = run_to_text(1, d1, kThreeCells, &V), b = run_to_text(2, d2, kThreeCells);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(a.size(), 200u);
+  EXPECT_EQ(a, b);
+  ASSERT_EQ(V.size(), 3u);
+  for (double v : V) EXPECT_NEAR(v, 1.0, 1e-10);
   fs::remove_all(d1);
   fs::remove_all(d2);
 }

@@ -76,8 +76,9 @@ struct Run {
   long long steps;
 };
 
-Run run(const char* text, bool gpu, const std::string& dir, bool atomic = false) {
-  const auto s = scene::load_scene_text(text, "coupled");
+Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir,
+        bool atomic = false) {
+  const auto s = scene::load_scene_text(text, "coupled", sets);
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
   std::unique_ptr<run::CellStages> cells;
@@ -129,9 +130,9 @@ void max_rel_differences(const std::string& csv_a, const std::string& csv_b, dou
   dmu /= maxmu;
 }
 
-void compare_runs(const char* text, const std::string& name) {
+void compare_runs(const char* text, const std::string& name, const std::vector<std::string>& sets = {}) {
   const std::string base = testing::TempDir() + "gpu_coupled_" + name;
-  const Run ref = run(text, false, base + "_ref"), dev = run(text, true, base + "_gpu");
+  const Run ref = run(text, sets, false, base + "_ref"), dev = run(text, sets, true, base + "_gpu");
   ASSERT_GE(ref.steps, 2000) << name;
   ASSERT_EQ(ref.steps, dev.steps) << name;
   if (kExact) {
@@ -142,7 +143,7 @@ void compare_runs(const char* text, const std::string& name) {
   }
   // Fast build: gather spreading, then atomic spreading (issue 7: its effect over a full run).
   for (const bool atomic : {false, true}) {
-    const Run d = atomic ? run(text, true, base + "_gpu_atomic", true) : dev;
+    const Run d = atomic ? run(text, sets, true, base + "_gpu_atomic", true) : dev;
     double dD, dmu;
     max_rel_differences(d.csv, ref.csv, dD, dmu);
     std::printf("[coupled, fast build%s] %s: %lld steps, max rel difference taylor_D %.3e, mu_sp %.3e\n",
@@ -166,4 +167,11 @@ TEST(GpuCoupled, CapsuleTaylorSceneTimeSeriesAgree) {
 TEST(GpuCoupled, RbcSaosSceneTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   compare_runs(kRbc, "rbc_saos");
+}
+
+TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator
+  // batches and per-cell sums over several cells in one whole run).
+  compare_runs(kRbc, "three_rbcs", {"cells.count=3", "domain.Lx=7.5", "domain.Lz=2.5", "cells.tilt=0"});
 }
