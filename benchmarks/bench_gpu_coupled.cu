@@ -141,6 +141,15 @@ int main(int argc, char** argv) {
   const gpu::CellStageTimes sa = cells.stage_times();
   cells.set_stage_timing(false);
   cells.set_atomic_spreading(false);
+  // Experimental tiled gather (gpu/gpu_tiled_spreading.hpp; bitwise test in test_gpu_ibm).
+  cells.set_tiled_spreading(true);
+  const double ms_coupled_tiled = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
+                                                     kSteps, kWarm, kRepeats);
+  cells.set_stage_timing(true);
+  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
+  const gpu::CellStageTimes stl = cells.stage_times();
+  cells.set_stage_timing(false);
+  cells.set_tiled_spreading(false);
   const auto t_obs = std::chrono::steady_clock::now();
   const run::CellObservables obs = cells.observe(*fluid, c.walls);
   const double ms_obs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_obs).count();
@@ -171,6 +180,8 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f   (experimental; spreading %.4f ms)\n",
+              "coupled step, tiled gather", ms_coupled_tiled, ms_coupled_tiled / ms_fluid, stl.spreading / K);
   std::printf("breakdown per step (stage events, %lld steps; gather | atomic):\n", st.steps);
   auto line = [&](const char* name, double a, double b, double items, const char* unit, double bytes) {
     std::printf("  %-22s %9.4f | %9.4f ms   %8.3g %s/s   model %6.0f B/item -> %7.1f GB/s\n", name, a / K, b / K,

@@ -14,6 +14,7 @@
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_membrane.hpp"
 #include "gpu/gpu_observables.hpp"
+#include "gpu/gpu_tiled_spreading.hpp"
 #include "core/ibm/marker_check.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
@@ -111,7 +112,8 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<double> block_max;
   DeviceBuffer<int> first_outside;
   double updates = 0;
-  bool atomic = false;
+  bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
+  std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
   StageClock clock;
 
@@ -190,10 +192,16 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.scale(d.f.data(), d.Gs * d.a0, d.F.data());
   d.clock.end(kMembrane);
   d.clock.begin(kSpreading);
-  if (d.atomic)
-    d.ibm.spread_atomic(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
+  // After a change of mode the previous mode's record of written nodes is not this one's.
+  const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
+  if (d.tiled && d.clear_all) d.tiled = std::make_unique<GpuTiledSpreader>(d.g);  // first call clears all
+  d.clear_all = false;
+  if (d.tiled)
+    d.tiled->spread(d.X.data(), d.F.data(), d.M, field);
+  else if (d.atomic)
+    d.ibm.spread_atomic(d.X.data(), d.F.data(), d.M, field, clear);
   else
-    d.ibm.spread(d.X.data(), d.F.data(), d.M, field, GpuImmersedBoundary::Clear::touched);
+    d.ibm.spread(d.X.data(), d.F.data(), d.M, field, clear);
   d.clock.end(kSpreading);
   d.timed_steps += d.clock.on;
 }
@@ -244,7 +252,16 @@ run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpe
   return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
 }
 
-void DeviceCellSystem::set_atomic_spreading(bool on) { d_->atomic = on; }
+void DeviceCellSystem::set_atomic_spreading(bool on) {
+  d_->clear_all |= on != d_->atomic;
+  d_->atomic = on;
+}
+
+void DeviceCellSystem::set_tiled_spreading(bool on) {
+  d_->clear_all |= on != static_cast<bool>(d_->tiled);
+  if (on && !d_->tiled) d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
+  if (!on) d_->tiled.reset();
+}
 
 void DeviceCellSystem::set_stage_timing(bool on) {
   d_->clock.clear();

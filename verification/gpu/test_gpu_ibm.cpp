@@ -16,6 +16,7 @@
 
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_ibm.hpp"
+#include "gpu/gpu_tiled_spreading.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_node_update.hpp"
 #include "reference/ibm_spreading.hpp"
@@ -272,6 +273,51 @@ TEST(GpuIbm, ClearTouchedOverMovingMarkersEqualsFreshSpread) {
     }
     ++step;
   }
+}
+
+// The tiled gather (experimental, gpu/gpu_tiled_spreading.hpp) against the reference, on the
+// same grids and placements, plus 5,000 markers in the small grids (more candidates per tile
+// than fit shared memory: the per-thread merge path), then over moving markers on one device
+// field (the clear of the previous call's tiles).
+TEST(GpuIbm, TiledSpreadingEqualsReference) {
+  RBC_REQUIRE_GPU();
+  Worst w;
+  for (const Grid& g : kGrids)
+    for (int M : {1, 7, 1001, 5000}) {
+      gpu::GpuTiledSpreader tiled(g);
+      const auto X = markers(g, M, 21u + M);
+      const auto F = random_vectors(X.size(), 1.0, 22u + M);
+      std::vector<double> fr, ft;
+      reference::spread_forces(g, X, F, fr);
+      tiled.spread_forces(X, F, ft);
+      const auto d = test::compare(ft, fr);
+      w.add(d);
+      expect_agree(d, "tiled spreading " + label(g, M));
+    }
+  const Grid g{17, 11, 13};
+  gpu::GpuTiledSpreader tiled(g);
+  gpu::DeviceBuffer<double> field;
+  field.upload(std::vector<double>(3 * g.nodes(), 7.0));  // the first call must clear it all
+  gpu::DeviceBuffer<Vec3> dX, dF;
+  const auto X0 = markers(g, 1001, 41);
+  int step = 0;
+  for (int M : {1001, 7, 0, 500, 1001}) {
+    std::vector<Vec3> X(X0.begin(), X0.begin() + M);
+    for (Vec3& p : X) p = p + static_cast<double>(step) * Vec3{0.7, 0.0, -1.3};  // moving, Y kept
+    const auto F = random_vectors(X.size(), 1.0, 60u + step);
+    dX.upload(X);
+    dF.upload(F);
+    tiled.spread(dX.data(), dF.data(), M, field.data());
+    std::vector<double> f, fr;
+    field.download(f);
+    reference::spread_forces(g, X, F, fr);
+    const auto d = test::compare(f, fr);
+    w.add(d);
+    expect_agree(d, "tiled spreading, call " + std::to_string(step) + ", M = " + std::to_string(M));
+    ++step;
+  }
+  std::printf("  [%s] tiled spreading: max %llu ULP, max rel %.3e\n", gpu::build_policy().c_str(),
+              static_cast<unsigned long long>(w.ulp), w.rel);
 }
 
 // The atomic fast path against the gather: only the order of the additions differs (and, in
