@@ -123,32 +123,25 @@ int main(int argc, char** argv) {
   const auto t_start = std::chrono::steady_clock::now();
   cells.start(*fluid);
   const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const double ms_coupled = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
-                                               kSteps, kWarm, kRepeats);
+  // One spreading variant: the coupled step timed as a whole, then with events per stage.
+  enum class Spreading { gather, atomic, tiled };
+  auto measure = [&](Spreading v) {
+    cells.set_atomic_spreading(v == Spreading::atomic);
+    cells.set_tiled_spreading(v == Spreading::tiled);  // experimental (test_gpu_ibm checks its bits)
+    const double ms = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); }, kSteps, kWarm, kRepeats);
+    cells.set_stage_timing(true);
+    for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
+    const gpu::CellStageTimes t = cells.stage_times();
+    cells.set_stage_timing(false);
+    return std::pair<double, gpu::CellStageTimes>{ms, t};
+  };
+  const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem2 = free_bytes();  // after the spreading buffers have grown
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
-  cells.set_stage_timing(true);
-  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
-  const gpu::CellStageTimes st = cells.stage_times();
-  cells.set_stage_timing(false);
   const double K = static_cast<double>(st.steps);
-  cells.set_atomic_spreading(true);
-  const double ms_coupled_atomic = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
-                                                      kSteps, kWarm, kRepeats);
-  cells.set_stage_timing(true);
-  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
-  const gpu::CellStageTimes sa = cells.stage_times();
-  cells.set_stage_timing(false);
-  cells.set_atomic_spreading(false);
-  // Experimental tiled gather (gpu/gpu_tiled_spreading.hpp; bitwise test in test_gpu_ibm).
-  cells.set_tiled_spreading(true);
-  const double ms_coupled_tiled = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); },
-                                                     kSteps, kWarm, kRepeats);
-  cells.set_stage_timing(true);
-  for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
-  const gpu::CellStageTimes stl = cells.stage_times();
-  cells.set_stage_timing(false);
+  const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
+  const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
   cells.set_tiled_spreading(false);
   const auto t_obs = std::chrono::steady_clock::now();
   const run::CellObservables obs = cells.observe(*fluid, c.walls);

@@ -164,28 +164,35 @@ std::vector<double> iso(const std::vector<double>& T1, const std::vector<double>
   return t;
 }
 
+// body(m, ref, gpu, nc, state) for every mesh and cell count, one GpuObservables per mesh (its
+// buffers are resized between cell counts); state seeded with seed + nc.
+template <class Body>
+void for_each_case(unsigned seed, Body body) {
+  for (const MeshCase& m : meshes()) {
+    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
+    gpu::GpuObservables gpu(ref);
+    for (int nc : kCells) body(m, ref, gpu, nc, random_state(ref, nc, seed + nc));
+  }
+}
+
 }  // namespace
 
 TEST(GpuObservables, NodalAreaNormalAndElementAreas) {
   RBC_REQUIRE_GPU();
   Worst an, ea;
-  for (const MeshCase& m : meshes()) {
-    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
-    gpu::GpuObservables gpu(ref);  // one object for every ncells: buffers are resized
-    for (int nc : kCells) {
-      const State s = random_state(ref, nc, 101u + nc);
-      const std::string what = label(m, nc);
-      std::vector<double> ag, ar;
-      std::vector<Vec3> ng, nr;
-      gpu.nodal_area_normal(s.x, ag, ng);
-      reference::nodal_area_normal(ref, s.x, ar, nr);
-      expect_agree(ag, ar, what + " nodal area", an);
-      expect_agree(flat(ng), flat(nr), what + " nodal normal", an);
-      gpu.element_areas(s.x, ag);
-      reference::element_areas(ref.mesh, s.x, ar);
-      expect_agree(ag, ar, what + " element areas", ea);
-    }
-  }
+  for_each_case(101u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
+                         int nc, const State& s) {
+    const std::string what = label(m, nc);
+    std::vector<double> ag, ar;
+    std::vector<Vec3> ng, nr;
+    gpu.nodal_area_normal(s.x, ag, ng);
+    reference::nodal_area_normal(ref, s.x, ar, nr);
+    expect_agree(ag, ar, what + " nodal area", an);
+    expect_agree(flat(ng), flat(nr), what + " nodal normal", an);
+    gpu.element_areas(s.x, ag);
+    reference::element_areas(ref.mesh, s.x, ar);
+    expect_agree(ag, ar, what + " element areas", ea);
+  });
   an.print("nodal area and normal");
   ea.print("element areas");
 }
@@ -193,42 +200,34 @@ TEST(GpuObservables, NodalAreaNormalAndElementAreas) {
 TEST(GpuObservables, Stresslets) {
   RBC_REQUIRE_GPU();
   Worst w;
-  for (const MeshCase& m : meshes()) {
-    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
-    gpu::GpuObservables gpu(ref);
-    for (int nc : kCells) {
-      const State s = random_state(ref, nc, 202u + nc);
-      for (const double lambda : {1.0, 5.0}) {  // lambda = 1: no viscous term
-        std::vector<cells::Sym3> Sg, Sr;
-        gpu.cell_stresslets(s.x, s.F, s.v, 1.0 / 6.0, lambda, Sg);
-        reference::cell_stresslets(ref, s.x, s.F, s.v, 1.0 / 6.0, lambda, Sr);
-        expect_agree(flat(Sg), flat(Sr), label(m, nc) + " stresslet, lambda " + std::to_string(lambda), w);
-      }
+  for_each_case(202u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
+                         int nc, const State& s) {
+    for (const double lambda : {1.0, 5.0}) {  // lambda = 1: no viscous term
+      std::vector<cells::Sym3> Sg, Sr;
+      gpu.cell_stresslets(s.x, s.F, s.v, 1.0 / 6.0, lambda, Sg);
+      reference::cell_stresslets(ref, s.x, s.F, s.v, 1.0 / 6.0, lambda, Sr);
+      expect_agree(flat(Sg), flat(Sr), label(m, nc) + " stresslet, lambda " + std::to_string(lambda), w);
     }
-  }
+  });
   w.print("stresslet");
 }
 
 TEST(GpuObservables, VolumeMomentsAndEquivalentEllipsoids) {
   RBC_REQUIRE_GPU();
   Worst wm, ws;
-  for (const MeshCase& m : meshes()) {
-    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
+  for_each_case(303u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
+                         int nc, const State& s) {
     const int nn = ref.topology.num_nodes;
-    gpu::GpuObservables gpu(ref);
-    for (int nc : kCells) {
-      const State s = random_state(ref, nc, 303u + nc);
-      const std::string what = label(m, nc);
-      std::vector<cells::VolumeMoments> mr;
-      for (int c = 0; c < nc; ++c) {
-        const Vec3* xc = s.x.data() + static_cast<std::size_t>(c) * nn;
-        mr.push_back(reference::cell_volume_moments(ref.mesh, xc, reference::cell_centroid(xc, nn)));
-      }
-      expect_agree(flat(gpu.cell_volume_moments(s.x)), flat(mr), what + " volume moments", wm);
-      expect_agree(flat(gpu.cell_shapes(s.x)), flat(reference::cell_shapes(ref.mesh, s.x)),
-                   what + " equivalent ellipsoids", ws);
+    const std::string what = label(m, nc);
+    std::vector<cells::VolumeMoments> mr;
+    for (int c = 0; c < nc; ++c) {
+      const Vec3* xc = s.x.data() + static_cast<std::size_t>(c) * nn;
+      mr.push_back(reference::cell_volume_moments(ref.mesh, xc, reference::cell_centroid(xc, nn)));
     }
-  }
+    expect_agree(flat(gpu.cell_volume_moments(s.x)), flat(mr), what + " volume moments", wm);
+    expect_agree(flat(gpu.cell_shapes(s.x)), flat(reference::cell_shapes(ref.mesh, s.x)),
+                 what + " equivalent ellipsoids", ws);
+  });
   wm.print("volume moments");
   ws.print("equivalent ellipsoid");
 }
@@ -236,52 +235,44 @@ TEST(GpuObservables, VolumeMomentsAndEquivalentEllipsoids) {
 TEST(GpuObservables, MeanTensions) {
   RBC_REQUIRE_GPU();
   Worst w;
-  for (const MeshCase& m : meshes()) {
-    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
-    gpu::GpuObservables gpu(ref);
-    for (int nc : kCells) {
-      const State s = random_state(ref, nc, 404u + nc);
-      const std::vector<double> Ti = iso(s.T1, s.T2);
-      std::vector<double> Ae;
-      reference::element_areas(ref.mesh, s.x, Ae);
-      std::vector<double> tg, tr;
-      for (const reference::CellTensions& t : gpu.cell_mean_tensions(s.T1, Ti, Ae)) tg.insert(tg.end(), {t.T1, t.T_iso});
-      for (const reference::CellTensions& t : reference::cell_mean_tensions(ref.topology.num_elements, s.T1, Ti, Ae))
-        tr.insert(tr.end(), {t.T1, t.T_iso});
-      expect_agree(tg, tr, label(m, nc) + " mean tensions", w);
-    }
-  }
+  for_each_case(404u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
+                         int nc, const State& s) {
+    const std::vector<double> Ti = iso(s.T1, s.T2);
+    std::vector<double> Ae;
+    reference::element_areas(ref.mesh, s.x, Ae);
+    std::vector<double> tg, tr;
+    for (const reference::CellTensions& t : gpu.cell_mean_tensions(s.T1, Ti, Ae)) tg.insert(tg.end(), {t.T1, t.T_iso});
+    for (const reference::CellTensions& t : reference::cell_mean_tensions(ref.topology.num_elements, s.T1, Ti, Ae))
+      tr.insert(tr.end(), {t.T1, t.T_iso});
+    expect_agree(tg, tr, label(m, nc) + " mean tensions", w);
+  });
   w.print("mean tensions");
 }
 
 TEST(GpuObservables, SummarizeIsSummarizeCells) {
   RBC_REQUIRE_GPU();
   Worst w;
-  for (const MeshCase& m : meshes()) {
-    const membrane::MembraneReference ref = membrane::make_membrane_reference(m.mesh);
-    gpu::GpuObservables gpu(ref);
-    for (int nc : kCells) {
-      const State s = random_state(ref, nc, 505u + nc);
-      const reference::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 64.0 * 48.0 * 96.0};
-      gpu::DeviceBuffer<Vec3> dX, dF, dv;
-      gpu::DeviceBuffer<double> dT1, dT2;
-      dX.upload(s.x);
-      dF.upload(s.F);
-      dv.upload(s.v);
-      dT1.upload(s.T1);
-      dT2.upload(s.T2);
-      const run::CellObservables og = gpu.summarize(dX.data(), dF.data(), dv.data(), dT1.data(), dT2.data(), nc, k);
-      const run::CellObservables orf = reference::summarize_cells(ref, s.x, s.F, s.v, s.T1, iso(s.T1, s.T2), k);
-      const std::string what = label(m, nc);
-      // Compared by group, each relative to its own scale: the rheology (one particle stress),
-      // then each mean over the cells.
-      expect_agree({og.mu_sp, og.N1, og.N2}, {orf.mu_sp, orf.N1, orf.N2}, what + " mu_sp, N1, N2", w);
-      expect_agree({og.taylor_D}, {orf.taylor_D}, what + " taylor_D", w);
-      expect_agree({og.a_max}, {orf.a_max}, what + " a_max", w);
-      expect_agree({og.theta}, {orf.theta}, what + " theta", w);
-      expect_agree({og.T1, og.T_iso}, {orf.T1, orf.T_iso}, what + " T1, T_iso", w);
-    }
-  }
+  for_each_case(505u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
+                         int nc, const State& s) {
+    const reference::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 64.0 * 48.0 * 96.0};
+    gpu::DeviceBuffer<Vec3> dX, dF, dv;
+    gpu::DeviceBuffer<double> dT1, dT2;
+    dX.upload(s.x);
+    dF.upload(s.F);
+    dv.upload(s.v);
+    dT1.upload(s.T1);
+    dT2.upload(s.T2);
+    const run::CellObservables og = gpu.summarize(dX.data(), dF.data(), dv.data(), dT1.data(), dT2.data(), nc, k);
+    const run::CellObservables orf = reference::summarize_cells(ref, s.x, s.F, s.v, s.T1, iso(s.T1, s.T2), k);
+    const std::string what = label(m, nc);
+    // Compared by group, each relative to its own scale: the rheology (one particle stress),
+    // then each mean over the cells.
+    expect_agree({og.mu_sp, og.N1, og.N2}, {orf.mu_sp, orf.N1, orf.N2}, what + " mu_sp, N1, N2", w);
+    expect_agree({og.taylor_D}, {orf.taylor_D}, what + " taylor_D", w);
+    expect_agree({og.a_max}, {orf.a_max}, what + " a_max", w);
+    expect_agree({og.theta}, {orf.theta}, what + " theta", w);
+    expect_agree({og.T1, og.T_iso}, {orf.T1, orf.T_iso}, what + " T1, T_iso", w);
+  });
   w.print("summarize");
 }
 
