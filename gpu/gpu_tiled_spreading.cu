@@ -7,6 +7,7 @@
 
 #include "core/ibm/marker_check.hpp"
 #include "core/ibm/marker_stencil.hpp"
+#include "core/ibm/tiled_gather.hpp"
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
@@ -15,44 +16,22 @@ namespace rbc::gpu {
 
 namespace {
 
-constexpr int T = GpuTiledSpreader::kTile;
+constexpr int T = ibm::kTileEdge;
 constexpr int kTileNodes = T * T * T;  // 64: one thread per node of a tile
 constexpr int kCap = GpuTiledSpreader::kMaxCandidates;
 constexpr int kChunk = kTileNodes;     // candidate stencils staged per pass
-constexpr int kMaxHomes = 27;          // home tiles up to two below in each axis
+constexpr int kMaxHomes = ibm::kMaxHomeTiles;
 
-// A marker's stencil as the tile walk needs it: first node per axis (x, z wrapped into the box,
-// y as is: rows beyond a wall are mirrored when matched) and the 1-D weights.
-struct TileStencil {
-  int fx, fy, fz, pad;
-  double wx[4], wy[4], wz[4];
-};
-
-struct Tiles {
-  int ntx, nty, ntz;
-  RBC_HD_INLINE int count() const { return ntx * nty * ntz; }
-  RBC_HD_INLINE int index(int tx, int ty, int tz) const { return (tz * nty + ty) * ntx + tx; }
-};
-
-RBC_HD_INLINE int mirror(int y, int ny) { return ibm::mirror_row(y, ny); }
+using ibm::TileStencil;
+using Tiles = ibm::TileGrid;
 
 __global__ void stencils(const Vec3* __restrict__ X, int M, Grid g, Tiles t, TileStencil* __restrict__ st,
                          unsigned* __restrict__ key, unsigned* __restrict__ val) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
-  const ibm::MarkerStencil s = ibm::marker_stencil(X[m]);
-  TileStencil o;
-  o.fx = ibm::wrap_periodic(s.x.first, g.nx);
-  o.fy = s.y.first;
-  o.fz = ibm::wrap_periodic(s.z.first, g.nz);
-  o.pad = 0;
-  int ylo = INT_MAX;
-  for (int k = 0; k < 4; ++k) {
-    o.wx[k] = s.x.w[k], o.wy[k] = s.y.w[k], o.wz[k] = s.z.w[k];
-    ylo = min(ylo, mirror(s.y.first + k, g.ny));
-  }
+  const TileStencil o = ibm::tile_stencil(ibm::marker_stencil(X[m]), g);
   st[m] = o;
-  key[m] = static_cast<unsigned>(t.index(o.fx / T, ylo / T, o.fz / T));
+  key[m] = static_cast<unsigned>(ibm::home_tile(o, g, t));
   val[m] = static_cast<unsigned>(m);
 }
 
@@ -65,15 +44,7 @@ __global__ void bins(const unsigned* __restrict__ key, int M, Tiles t, int* __re
   if (i + 1 == M || key[i + 1] != k) end[k] = i + 1;
   if (i > 0 && key[i - 1] == k) return;
   begin[k] = i;
-  const int hx = static_cast<int>(k) % t.ntx, hy = (static_cast<int>(k) / t.ntx) % t.nty,
-            hz = static_cast<int>(k) / (t.ntx * t.nty);
-  for (int dz = 0; dz < 3; ++dz)
-    for (int dy = 0; dy < 3; ++dy)
-      for (int dx = 0; dx < 3; ++dx) {
-        const int ty = hy + dy;
-        if (ty >= t.nty) continue;
-        active[t.index((hx + dx) % t.ntx, ty, (hz + dz) % t.ntz)] = 1;
-      }
+  ibm::reachable_tiles(t, static_cast<int>(k), [active](int tile) { active[tile] = 1; });
 }
 
 __global__ void compact(unsigned char* __restrict__ active, int n, int* __restrict__ list, int* __restrict__ count) {
@@ -97,32 +68,6 @@ __global__ void __launch_bounds__(kTileNodes) zero_tiles(const int* __restrict__
   field[n] = 0.0, field[N + n] = 0.0, field[2 * N + n] = 0.0;
 }
 
-// Add marker m's stencil entries at node (x, y, z), ascending k = kx + 4 (ky + 4 kz): the order
-// of its slots 64 m + k in the reference's sorted contributions; D as ibm::stencil_node.
-RBC_HD_INLINE void add_marker(const TileStencil& s, Vec3 F, const Grid& g, int x, int y, int z, double& fx, double& fy,
-                              double& fz) {
-  bool mx[4], my[4], mz[4], any_x = false, any_y = false, any_z = false;
-  for (int k = 0; k < 4; ++k) {
-    mx[k] = ibm::wrap_periodic(s.fx + k, g.nx) == x, any_x |= mx[k];
-    my[k] = mirror(s.fy + k, g.ny) == y, any_y |= my[k];
-    mz[k] = ibm::wrap_periodic(s.fz + k, g.nz) == z, any_z |= mz[k];
-  }
-  if (!(any_x && any_y && any_z)) return;
-  for (int kz = 0; kz < 4; ++kz) {
-    if (!mz[kz]) continue;
-    for (int ky = 0; ky < 4; ++ky) {
-      if (!my[ky]) continue;
-      for (int kx = 0; kx < 4; ++kx) {
-        if (!mx[kx]) continue;
-        const double D = (s.wx[kx] * s.wy[ky]) * s.wz[kz];
-        fx += D * F.x;
-        fy += D * F.y;
-        fz += D * F.z;
-      }
-    }
-  }
-}
-
 __global__ void __launch_bounds__(kTileNodes)
     tile_gather(const int* __restrict__ list, Grid g, Tiles t, const int* __restrict__ begin,
                 const int* __restrict__ end, const unsigned* __restrict__ sorted_m, const TileStencil* __restrict__ st,
@@ -134,25 +79,14 @@ __global__ void __launch_bounds__(kTileNodes)
   __shared__ Vec3 s_F[kChunk];
   const int tile = list[blockIdx.x];
   const int tx = tile % t.ntx, ty = (tile / t.ntx) % t.nty, tz = tile / (t.ntx * t.nty);
-  if (threadIdx.x == 0) {  // distinct home tiles two below in each axis (x, z wrap), their bins
-    int hxs[3], hys[3], hzs[3], nx = 0, ny = 0, nz = 0;
-    for (int d = 0; d < 3; ++d) {
-      const int hx = ((tx - d) % t.ntx + t.ntx) % t.ntx, hz = ((tz - d) % t.ntz + t.ntz) % t.ntz, hy = ty - d;
-      bool seen = false;
-      for (int j = 0; j < nx; ++j) seen |= hxs[j] == hx;
-      if (!seen) hxs[nx++] = hx;
-      seen = false;
-      for (int j = 0; j < nz; ++j) seen |= hzs[j] == hz;
-      if (!seen) hzs[nz++] = hz;
-      if (hy >= 0) hys[ny++] = hy;
-    }
+  if (threadIdx.x == 0) {  // the home tiles that can reach this tile, their bins
+    int homes[kMaxHomes];
+    const int nh = ibm::candidate_homes(t, tx, ty, tz, homes);
     int h = 0, c = 0;
-    for (int a = 0; a < nz; ++a)
-      for (int b = 0; b < ny; ++b)
-        for (int e = 0; e < nx; ++e) {
-          const int k = t.index(hxs[e], hys[b], hzs[a]);
-          if (end[k] > begin[k]) home_b[h] = begin[k], home_e[h] = end[k], c += end[k] - begin[k], ++h;
-        }
+    for (int j = 0; j < nh; ++j) {
+      const int k = homes[j];
+      if (end[k] > begin[k]) home_b[h] = begin[k], home_e[h] = end[k], c += end[k] - begin[k], ++h;
+    }
     n_homes = h;
     n_cand = c;
   }
@@ -196,7 +130,7 @@ __global__ void __launch_bounds__(kTileNodes)
       }
       __syncthreads();
       if (inside)
-        for (int j = 0; j < len; ++j) add_marker(s_st[j], s_F[j], g, x, y, z, fx, fy, fz);
+        for (int j = 0; j < len; ++j) ibm::add_marker_at_node(s_st[j], s_F[j], g, x, y, z, fx, fy, fz);
       __syncthreads();
     }
   } else if (inside) {
@@ -210,7 +144,7 @@ __global__ void __launch_bounds__(kTileNodes)
         if (cur[h] < home_e[h] && sorted_m[cur[h]] < bm) bm = sorted_m[cur[h]], best = h;
       if (best < 0) break;
       ++cur[best];
-      add_marker(st[bm], F[bm], g, x, y, z, fx, fy, fz);
+      ibm::add_marker_at_node(st[bm], F[bm], g, x, y, z, fx, fy, fz);
     }
   }
   if (!inside) return;
@@ -237,7 +171,7 @@ struct GpuTiledSpreader::Impl {
 GpuTiledSpreader::GpuTiledSpreader(const Grid& g) : d_(std::make_unique<Impl>()) {
   Impl& s = *d_;
   s.g = g;
-  s.t = Tiles{(g.nx + T - 1) / T, (g.ny + T - 1) / T, (g.nz + T - 1) / T};
+  s.t = ibm::tile_grid(g);
   const int n = s.t.count();
   for (DeviceBuffer<int>* b : {&s.begin, &s.end, &s.list, &s.prev_list}) b->resize(n);
   s.count.resize(1);
