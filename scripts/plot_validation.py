@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """Capsule validation plots for docs/accuracy.md (issue 6).
 
-usage: scripts/plot_validation.py SWEEP.csv LITERATURE.csv OUT.png
+usage: scripts/plot_validation.py SWEEP.csv LITERATURE.csv OUT.png [MORE.csv ...]
 
 SWEEP.csv comes from scripts/capsule_sweep.py (data/validation/capsule_ca_sweep.csv);
 LITERATURE.csv is data/validation/capsule_bi_literature.csv (Ca0 in the Gs convention).
 Left: steady Taylor deformation D against Ca0 = mu0 gamma_dot a0 / Gs, this code (lines) and
 the boundary-integral literature (markers), with the small-deformation line D = 25/12 Ca0
-(Barthes-Biesel & Rallison 1981). Right: inclination theta/pi.
+(Barthes-Biesel & Rallison 1981). Right: inclination theta/pi. MORE.csv (other sweeps, e.g.
+data/validation/capsule_rp98_a12.csv): their neo-Hookean rows as open markers, one per a0.
 """
 import csv
 import sys
@@ -24,6 +25,7 @@ def load(path):
 
 def main():
     sweep, lit, out = sys.argv[1:4]
+    more = [r for path in sys.argv[4:] for r in load(path) if r["law"] == "neo-hookean"]
     runs = load(sweep)
     refs = load(lit)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
@@ -41,6 +43,12 @@ def main():
             th = [(p[0], float(p[2])) for p in pts if p[2]]
             if th:
                 bx.plot([p[0] for p in th], [p[1] for p in th], "s", mfc="none", color=col)
+    for i, a0 in enumerate(sorted({int(r["a0_nodes"]) for r in more})):
+        pts = sorted((float(r["Ca0"]), float(r["taylor_D"]), float(r["theta_over_pi"]))
+                     for r in more if int(r["a0_nodes"]) == a0)
+        mk = "v^D<>"[i % 5]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, mfc="none", color="C2", label=f"rbcrheo NH, a0={a0}")
+        bx.plot([p[0] for p in pts], [p[2] for p in pts], mk, mfc="none", color="C2")
     ca = [0, 0.2]
     ax.plot(ca, [25 / 12 * c for c in ca], "k--", lw=1, label="25/12 Ca0 (small deformation)")
     ax.set_xlabel("Ca0 = mu0 gamma_dot a0 / Gs")
