@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/run/run_driver.hpp"
+#include "coupled_scenes.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
 #include "reference/cell_system.hpp"
@@ -20,29 +21,8 @@ using namespace rbc;
 namespace fs = std::filesystem;
 
 namespace {
-const char* kScene = R"(
-[domain]
-a0_nodes = 4
-H = 4.0
-Lx = 3.0
-Lz = 3.0
-[shear]
-mode = "oscillatory"
-f_in = 0.5
-t_end = 0.5
-samples_per_period = 20
-[cells]
-count = 1
-shape = "rbc"
-mesh_level = 2
-lambda = 5.0
-tilt = 30.0
-[output]
-vtk = false
-)";
-
-// Three RBCs (an odd count) side by side in x, 2 dx apart (core/cells/cell_placement.hpp).
-const std::vector<std::string> kThreeCells = {"cells.count=3", "domain.Lx=7.5", "domain.Lz=2.5", "cells.tilt=0"};
+const char* kScene = test::kSmallRbcSaos;
+const std::vector<std::string>& kThreeCells = test::kThreeCells;
 
 std::string run_to_text(int threads, const std::string& dir, const std::vector<std::string>& sets = {},
                         std::vector<double>* volumes = nullptr) {

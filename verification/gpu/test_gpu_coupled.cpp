@@ -19,6 +19,7 @@
 #include "gpu/gpu_lbm_solver.hpp"
 #include "reference/cell_system.hpp"
 #include "reference/lbm_solver.hpp"
+#include "verification/coupling/coupled_scenes.hpp"
 #include "verification/gpu/gpu_test_util.hpp"
 
 using namespace rbc;
@@ -49,27 +50,15 @@ kb = 0.0
 vtk = false
 )";
 
-// RBC in SAOS at the paper's cell parameters (Skalak C = 100, lambda = 5, bending), tilted.
-const char* kRbc = R"(
-[domain]
-a0_nodes = 4
-H = 4.0
-Lx = 3.0
-Lz = 3.0
-[shear]
-mode = "oscillatory"
-f_in = 0.5
-t_end = 4.2
-samples_per_period = 40
-[cells]
-count = 1
-shape = "rbc"
-mesh_level = 2
-lambda = 5.0
-tilt = 30.0
-[output]
-vtk = false
-)";
+// RBC in SAOS at the paper's cell parameters (verification/coupling/coupled_scenes.hpp), run for
+// 2,016 steps.
+const char* kRbc = test::kSmallRbcSaos;
+const std::vector<std::string> kRbcLong = {"shear.t_end=4.2", "shear.samples_per_period=40"};
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 struct Run {
   std::string csv;
@@ -166,12 +155,12 @@ TEST(GpuCoupled, CapsuleTaylorSceneTimeSeriesAgree) {
 
 TEST(GpuCoupled, RbcSaosSceneTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
-  compare_runs(kRbc, "rbc_saos");
+  compare_runs(kRbc, "rbc_saos", kRbcLong);
 }
 
 TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator
   // batches and per-cell sums over several cells in one whole run).
-  compare_runs(kRbc, "three_rbcs", {"cells.count=3", "domain.Lx=7.5", "domain.Lz=2.5", "cells.tilt=0"});
+  compare_runs(kRbc, "three_rbcs", kRbcLong + test::kThreeCells);
 }
