@@ -3,7 +3,8 @@
 //  - element / edge passes: one thread per (cell, item), results stored per item;
 //  - gather: one thread per (cell, node), the fixed CSR order, one Vec3 accumulator;
 //  - per-cell sums (centroid, V, dV/ds): one block per cell; the block computes the terms in
-//    parallel into scratch, thread 0 adds them in the reference's order (no tree, no atomics).
+//    parallel into shared memory, a chunk at a time, and thread 0 adds them in the reference's
+//    order (no tree, no atomics).
 #include <stdexcept>
 #include <utility>
 
@@ -81,40 +82,56 @@ __global__ void __launch_bounds__(kBlock) edge_pass(MeshView m, double kb, const
 
 // ---- per-cell fixed-order sums (one block per cell; every thread of the block calls these) --
 
-// reference cell_centroid: o = (1/nn) sum_i x_i, ascending i, by thread 0; o broadcast in sh[0..2].
-__device__ Vec3 block_centroid(const Vec3* xc, int nn, double* sh) {
-  if (threadIdx.x == 0) {
-    Vec3 s{};
-#pragma unroll 8
-    for (int i = 0; i < nn; ++i) s += xc[i];
-    const Vec3 o = (1.0 / nn) * s;
-    sh[0] = o.x, sh[1] = o.y, sh[2] = o.z;
+// Shared staging of the per-cell sums: kStage doubles (or kStage / 3 Vec3).
+constexpr int kStage = 1536;
+struct BlockShared {
+  double stage[kStage];
+  double out[4];
+};
+
+// sum_{k < n} term(k), added in ascending k by thread 0: the reference's sequential order, so
+// the same bits. The block computes the terms in parallel into shared memory, a chunk at a
+// time, so thread 0 reads shared memory instead of waiting on global loads. Returned in every
+// thread. T is double or Vec3 (a Vec3 sum is three independent sequential sums, as on the host).
+template <class T, class Term>
+__device__ T block_ordered_sum(int n, Term term, BlockShared& sh) {
+  constexpr int chunk = kStage * sizeof(double) / sizeof(T);
+  T* stage = reinterpret_cast<T*>(sh.stage);
+  T s{};  // thread 0's running sum
+  for (int k0 = 0; k0 < n; k0 += chunk) {
+    const int len = min(chunk, n - k0);
+    for (int k = threadIdx.x; k < len; k += blockDim.x) stage[k] = term(k0 + k);
+    __syncthreads();
+    if (threadIdx.x == 0)
+      for (int k = 0; k < len; ++k) s += stage[k];
+    __syncthreads();
   }
+  if (threadIdx.x == 0) *reinterpret_cast<T*>(sh.out) = s;
   __syncthreads();
-  return Vec3{sh[0], sh[1], sh[2]};
+  const T r = *reinterpret_cast<T*>(sh.out);
+  __syncthreads();
+  return r;
+}
+
+// reference cell_centroid (core/membrane/cell_centroid.hpp): o = (1/nn) sum_i x_i, ascending i.
+__device__ Vec3 block_centroid(const Vec3* xc, int nn, BlockShared& sh) {
+  const Vec3 s = block_ordered_sum<Vec3>(nn, [xc](int i) { return xc[i]; }, sh);
+  return (1.0 / nn) * s;
 }
 
 // reference cell_volume: V = sum_e element_volume(o, ...), ascending e (divergence theorem).
-// ev: ne scratch doubles of this cell. Returns V in every thread (broadcast in sh[3]).
-__device__ double block_volume(const MeshView& m, const Vec3* xc, double* ev, double* sh) {
+// Also returns the centroid it used in *o.
+__device__ double block_volume(const MeshView& m, const Vec3* xc, BlockShared& sh, Vec3* o_out = nullptr) {
   const Vec3 o = block_centroid(xc, m.nn, sh);
-  for (int e = threadIdx.x; e < m.ne; e += blockDim.x) {
+  if (o_out) *o_out = o;
+  return block_ordered_sum<double>(m.ne, [&](int e) {
     const Tri t = m.tri[e];
-    ev[e] = membrane::element_volume(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
-  }
-  __syncthreads();
-  if (threadIdx.x == 0) {
-    double s = 0.0;
-#pragma unroll 8
-    for (int e = 0; e < m.ne; ++e) s += ev[e];
-    sh[3] = s;
-  }
-  __syncthreads();
-  return sh[3];
+    return membrane::element_volume(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
+  }, sh);
 }
 
 // reference cell_volume_gradient: per-element dV/dx_a into ge (3 ne), gathered per node into g (nn).
-__device__ void block_volume_gradient(const MeshView& m, const Vec3* xc, Vec3* ge, Vec3* g, double* sh) {
+__device__ void block_volume_gradient(const MeshView& m, const Vec3* xc, Vec3* ge, Vec3* g, BlockShared& sh) {
   const Vec3 o = block_centroid(xc, m.nn, sh);
   for (int e = threadIdx.x; e < m.ne; e += blockDim.x) {
     const Tri t = m.tri[e];
@@ -131,13 +148,13 @@ __device__ void block_volume_gradient(const MeshView& m, const Vec3* xc, Vec3* g
 
 // Volume penalty (reference volume_penalty_pass): f = -kV (V - V0)/V0 dV/dx, 3 per element.
 __global__ void __launch_bounds__(kBlock) volume_penalty_pass(MeshView m, double kV, double V0,
-                                                              const Vec3* __restrict__ x, double* ev,
+                                                              const Vec3* __restrict__ x,
                                                               Vec3* __restrict__ fp) {
-  __shared__ double sh[4];
+  __shared__ BlockShared sh;
   const long long c = blockIdx.x;
   const Vec3* xc = x + c * m.nn;
-  const double V = block_volume(m, xc, ev + c * m.ne, sh);
-  const Vec3 o{sh[0], sh[1], sh[2]};  // the centroid block_volume used (reference: cell_centroid, same sum)
+  Vec3 o;  // the centroid block_volume used (reference: cell_centroid, same sum)
+  const double V = block_volume(m, xc, sh, &o);
   for (int e = threadIdx.x; e < m.ne; e += blockDim.x) {
     const Tri t = m.tri[e];
     Vec3 g[3];
@@ -170,7 +187,6 @@ __global__ void __launch_bounds__(kBlock) gather(MeshView m, long long total, co
 // ---- volume projection ------------------------------------------------------------------------
 
 struct RestoreScratch {
-  double* ev;  // ne per cell
   Vec3* ge;    // 3 ne per cell
   Vec3* d;     // nn per cell: fixed direction dV/dx at the start
   Vec3* g;     // nn per cell: dV/dx at the current iterate
@@ -183,34 +199,25 @@ struct RestoreScratch {
 // the same value in every thread, so the loop is uniform over the block.
 __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3* x, double V0, double rel_tol,
                                                                 int max_iter, RestoreScratch w) {
-  __shared__ double sh[4];
-  __shared__ double s_step;
+  __shared__ BlockShared sh;
   const long long c = blockIdx.x;
   Vec3* xc = x + c * m.nn;
-  double* ev = w.ev + c * m.ne;
   Vec3* ge = w.ge + 3 * c * m.ne;
   Vec3 *d = w.d + c * m.nn, *g = w.g + c * m.nn, *x0 = w.x0 + c * m.nn;
 
-  double V = block_volume(m, xc, ev, sh);
+  double V = block_volume(m, xc, sh);
   block_volume_gradient(m, xc, ge, d, sh);
   for (int i = threadIdx.x; i < m.nn; i += blockDim.x) x0[i] = xc[i];
   __syncthreads();
-  double s = 0.0;  // meaningful in thread 0
+  double s = 0.0;  // the same value in every thread
   int it = 0;
   while (fabs(V / V0 - 1.0) > rel_tol && it < max_iter) {
     block_volume_gradient(m, xc, ge, g, sh);
-    if (threadIdx.x == 0) {
-      double dVds = 0.0;
-#pragma unroll 8
-      for (int i = 0; i < m.nn; ++i) dVds += dot(g[i], d[i]);
-      s -= (V - V0) / dVds;  // Newton step on V(s) = V0
-      s_step = s;
-    }
+    const double dVds = block_ordered_sum<double>(m.nn, [g, d](int i) { return dot(g[i], d[i]); }, sh);
+    s -= (V - V0) / dVds;  // Newton step on V(s) = V0
+    for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + s * d[i];
     __syncthreads();
-    const double sc = s_step;
-    for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + sc * d[i];
-    __syncthreads();
-    V = block_volume(m, xc, ev, sh);
+    V = block_volume(m, xc, sh);
     ++it;
   }
   if (threadIdx.x == 0) w.iterations[c] = it;
@@ -232,7 +239,6 @@ struct GpuMembrane::Impl {
   DeviceBuffer<Vec3> fe, fb, fp;
   DeviceBuffer<double> l1, l2, T1, T2, theta;
   // volume scratch
-  DeviceBuffer<double> ev;
   DeviceBuffer<Vec3> ge, vd, vg, vx0;
   DeviceBuffer<int> iterations;
   // host-wrapper staging
@@ -282,10 +288,8 @@ struct GpuMembrane::Impl {
   void run_penalty(const Vec3* d_x, int ncells) {
     const std::size_t n = static_cast<std::size_t>(ncells) * ne();
     fp.resize(3 * n);
-    ev.resize(n);
     if (n == 0) return;
-    volume_penalty_pass<<<static_cast<unsigned>(ncells), kBlock>>>(view(), params.kV, ref.volume0, d_x, ev.data(),
-                                                                    fp.data());
+    volume_penalty_pass<<<static_cast<unsigned>(ncells), kBlock>>>(view(), params.kV, ref.volume0, d_x, fp.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
   void run_gather(int ncells, bool elastic, bool bending, bool penalty, Vec3* d_f) {
@@ -366,14 +370,13 @@ void GpuMembrane::restore_volumes(Vec3* d_x, int ncells, double rel_tol) {
   Impl& p = *impl_;
   p.check(ncells);
   const std::size_t nc = static_cast<std::size_t>(ncells);
-  p.ev.resize(nc * p.ne());
   p.ge.resize(3 * nc * p.ne());
   p.vd.resize(nc * p.nn());
   p.vg.resize(nc * p.nn());
   p.vx0.resize(nc * p.nn());
   p.iterations.resize(nc);
   if (ncells == 0) return;
-  const RestoreScratch w{p.ev.data(), p.ge.data(), p.vd.data(), p.vg.data(), p.vx0.data(), p.iterations.data()};
+  const RestoreScratch w{p.ge.data(), p.vd.data(), p.vg.data(), p.vx0.data(), p.iterations.data()};
   restore_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(p.view(), d_x, p.ref.volume0, rel_tol,
                                                                     kMaxNewton, w);
   RBC_CUDA_CHECK_LAUNCH();
