@@ -2,9 +2,8 @@
 // device buffers. The physics is core/membrane/*.hpp, called unchanged; only the loops differ:
 //  - element / edge passes: one thread per (cell, item), results stored per item;
 //  - gather: one thread per (cell, node), the fixed CSR order, one Vec3 accumulator;
-//  - per-cell sums (centroid, V, dV/ds): one block per cell; the block computes the terms in
-//    parallel into shared memory, a chunk at a time, and thread 0 adds them in the reference's
-//    order (no tree, no atomics).
+//  - per-cell sums (centroid, V, dV/ds): one block per cell, in the lane order of
+//    core/lane_sum.hpp that the reference uses too (gpu/block_lane_sum.cuh; no atomics).
 #include <stdexcept>
 #include <utility>
 
@@ -13,6 +12,7 @@
 #include "core/membrane/skalak.hpp"
 #include "core/membrane/triangle_element.hpp"
 #include "core/membrane/volume_constraint.hpp"
+#include "gpu/block_lane_sum.cuh"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_membrane.hpp"
@@ -80,51 +80,31 @@ __global__ void __launch_bounds__(kBlock) edge_pass(MeshView m, double kb, const
   theta[g] = r.theta;
 }
 
-// ---- per-cell fixed-order sums (one block per cell; every thread of the block calls these) --
+// ---- per-cell sums (one block of kSumLanes threads per cell; every thread calls these) ------
 
-// Shared staging of the per-cell sums: kStage doubles (or kStage / 3 Vec3).
-constexpr int kStage = 1536;
+// Shared staging of the per-cell sums: kSumLanes values of double or Vec3.
 struct BlockShared {
-  double stage[kStage];
-  double out[4];
+  double stage[3 * kSumLanes];
 };
+static_assert(kBlock == kSumLanes, "one lane of core/lane_sum.hpp per thread");
 
-// sum_{k < n} term(k), added in ascending k by thread 0: the reference's sequential order, so
-// the same bits. The block computes the terms in parallel into shared memory, a chunk at a
-// time, so thread 0 reads shared memory instead of waiting on global loads. Returned in every
-// thread. T is double or Vec3 (a Vec3 sum is three independent sequential sums, as on the host).
 template <class T, class Term>
-__device__ T block_ordered_sum(int n, Term term, BlockShared& sh) {
-  constexpr int chunk = kStage * sizeof(double) / sizeof(T);
-  T* stage = reinterpret_cast<T*>(sh.stage);
-  T s{};  // thread 0's running sum
-  for (int k0 = 0; k0 < n; k0 += chunk) {
-    const int len = min(chunk, n - k0);
-    for (int k = threadIdx.x; k < len; k += blockDim.x) stage[k] = term(k0 + k);
-    __syncthreads();
-    if (threadIdx.x == 0)
-      for (int k = 0; k < len; ++k) s += stage[k];
-    __syncthreads();
-  }
-  if (threadIdx.x == 0) *reinterpret_cast<T*>(sh.out) = s;
-  __syncthreads();
-  const T r = *reinterpret_cast<T*>(sh.out);
-  __syncthreads();
-  return r;
+__device__ T cell_sum(int n, Term term, BlockShared& sh) {
+  return block_lane_sum<T>(n, term, reinterpret_cast<T*>(sh.stage));
 }
 
-// reference cell_centroid (core/membrane/cell_centroid.hpp): o = (1/nn) sum_i x_i, ascending i.
+// reference cell_centroid (core/membrane/cell_centroid.hpp): o = (1/nn) sum_i x_i.
 __device__ Vec3 block_centroid(const Vec3* xc, int nn, BlockShared& sh) {
-  const Vec3 s = block_ordered_sum<Vec3>(nn, [xc](int i) { return xc[i]; }, sh);
+  const Vec3 s = cell_sum<Vec3>(nn, [xc](int i) { return xc[i]; }, sh);
   return (1.0 / nn) * s;
 }
 
-// reference cell_volume: V = sum_e element_volume(o, ...), ascending e (divergence theorem).
+// reference cell_volume: V = sum_e element_volume(o, ...) (divergence theorem).
 // Also returns the centroid it used in *o.
 __device__ double block_volume(const MeshView& m, const Vec3* xc, BlockShared& sh, Vec3* o_out = nullptr) {
   const Vec3 o = block_centroid(xc, m.nn, sh);
   if (o_out) *o_out = o;
-  return block_ordered_sum<double>(m.ne, [&](int e) {
+  return cell_sum<double>(m.ne, [&](int e) {
     const Tri t = m.tri[e];
     return membrane::element_volume(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
   }, sh);
@@ -213,7 +193,7 @@ __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3
   int it = 0;
   while (fabs(V / V0 - 1.0) > rel_tol && it < max_iter) {
     block_volume_gradient(m, xc, ge, g, sh);
-    const double dVds = block_ordered_sum<double>(m.nn, [g, d](int i) { return dot(g[i], d[i]); }, sh);
+    const double dVds = cell_sum<double>(m.nn, [g, d](int i) { return dot(g[i], d[i]); }, sh);
     s -= (V - V0) / dVds;  // Newton step on V(s) = V0
     for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + s * d[i];
     __syncthreads();

@@ -4,9 +4,9 @@
 //    reference stores the element area vectors first; here each is recomputed at each incidence
 //    (same function, same inputs: same bits), which needs no per-element scratch;
 //  - per (cell, element): element areas;
-//  - per-cell sums (centroid, stresslet, volume moments, tension sums): one block per cell. The
-//    block computes kBlock terms at a time into shared memory, thread 0 adds them in the
-//    reference's order (ascending node / element; no tree, no atomics).
+//  - per-cell sums (centroid, stresslet, volume moments, tension sums): one block per cell, in
+//    the lane order of core/lane_sum.hpp that the reference uses too (gpu/block_lane_sum.cuh;
+//    no atomics).
 // Only the per-cell results are downloaded; the O(ncells) tail (equivalent ellipsoid, particle
 // stress, means over the cells) is the reference's own host code.
 #include <stdexcept>
@@ -16,8 +16,8 @@
 #include "core/cells/inertia.hpp"
 #include "core/cells/observable_sums.hpp"
 #include "core/cells/stresslet.hpp"
-#include "core/membrane/cell_centroid.hpp"
 #include "core/membrane/volume_constraint.hpp"
+#include "gpu/block_lane_sum.cuh"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_observables.hpp"
@@ -48,6 +48,7 @@ constexpr int kTermDoubles = sizeof(VolumeMoments) / sizeof(double);  // the lar
 static_assert(sizeof(VolumeMoments) % sizeof(double) == 0 && sizeof(Sym3) <= sizeof(VolumeMoments) &&
                   3 <= kTermDoubles,
               "shared term buffer");
+static_assert(kBlock == kSumLanes, "one lane of core/lane_sum.hpp per thread");
 
 // Shared reference mesh on the device (plain pointers: passed by value to the kernels).
 struct MeshView {
@@ -114,93 +115,48 @@ __global__ void __launch_bounds__(kBlock) element_area_pass(MeshView m, const Ve
 
 __global__ void __launch_bounds__(kBlock) cell_sums_kernel(MeshView m, CellInputs in,
                                                            ObservableCellSums* __restrict__ out) {
-  __shared__ double buf[kBlock * kTermDoubles];  // kBlock terms of the current chunk
-  __shared__ double sh_o[3];
+  __shared__ double buf[kBlock * kTermDoubles];  // the lane partials of one sum
   const long long c = blockIdx.x;
   const int tid = threadIdx.x;
   const Vec3* xc = in.x ? in.x + c * m.nn : nullptr;
   ObservableCellSums r;  // meaningful in thread 0
 
-  // reference cell_centroid (stresslet x_c, shape origin), by thread 0, broadcast.
-  if (xc) {
-    if (tid == 0) {
-      const Vec3 o = membrane::cell_centroid(xc, m.nn);
-      sh_o[0] = o.x, sh_o[1] = o.y, sh_o[2] = o.z;
-    }
-    __syncthreads();
-    r.origin = Vec3{sh_o[0], sh_o[1], sh_o[2]};
-  }
+  // reference cell_centroid (stresslet x_c, shape origin), in every thread.
+  if (xc)  // the lane order of core/lane_sum.hpp, as membrane::cell_centroid
+    r.origin = (1.0 / m.nn) * block_lane_sum<Vec3>(m.nn, [xc](int i) { return xc[i]; }, reinterpret_cast<Vec3*>(buf));
   const Vec3 o = r.origin;
 
-  // reference cell_stresslets (summarize_cells: q = (1 / A_i) F_i first): S = sum_i, ascending i.
-  if (in.q) {
-    Sym3* term = reinterpret_cast<Sym3*>(buf);
-    Sym3 s{};
-    for (int base = 0; base < m.nn; base += kBlock) {
-      const int i = base + tid;
-      if (i < m.nn) {
-        const long long g = c * m.nn + i;
-        const cells::NodalAreaNormal an = node_area_normal(m, xc, i);
-        const double A = an.area();
-        const Vec3 q = in.q_is_force ? (1.0 / A) * in.q[g] : in.q[g];
-        term[tid] = cells::stresslet_integrand(xc[i] - o, q, in.v[g], an.normal(), A, in.mu0, in.lambda);
-      }
-      __syncthreads();
-      if (tid == 0) {
-        const int n = m.nn - base < kBlock ? m.nn - base : kBlock;
-        for (int k = 0; k < n; ++k) s += term[k];
-      }
-      __syncthreads();
-    }
-    r.S = s;
-  }
+  // reference cell_stresslets (summarize_cells: q = (1 / A_i) F_i first): S = sum_i.
+  if (in.q)
+    r.S = block_lane_sum<Sym3>(m.nn, [&](int i) {
+      const long long g = c * m.nn + i;
+      const cells::NodalAreaNormal an = node_area_normal(m, xc, i);
+      const double A = an.area();
+      const Vec3 q = in.q_is_force ? (1.0 / A) * in.q[g] : in.q[g];
+      return cells::stresslet_integrand(xc[i] - o, q, in.v[g], an.normal(), A, in.mu0, in.lambda);
+    }, reinterpret_cast<Sym3*>(buf));
 
-  // reference cell_volume_moments(mesh, x_c, centroid): m = m + tetra_moments, ascending e.
-  if (in.moments) {
-    VolumeMoments* term = reinterpret_cast<VolumeMoments*>(buf);
-    VolumeMoments mo;
-    for (int base = 0; base < m.ne; base += kBlock) {
-      const int e = base + tid;
-      if (e < m.ne) {
-        const Tri t = m.tri[e];
-        term[tid] = cells::tetra_moments(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
-      }
-      __syncthreads();
-      if (tid == 0) {
-        const int n = m.ne - base < kBlock ? m.ne - base : kBlock;
-        for (int k = 0; k < n; ++k) mo = mo + term[k];
-      }
-      __syncthreads();
-    }
-    r.m = mo;
-  }
+  // reference cell_volume_moments(mesh, x_c, centroid): sum_e tetra_moments.
+  if (in.moments)
+    r.m = block_lane_sum<VolumeMoments>(m.ne, [&](int e) {
+      const Tri t = m.tri[e];
+      return cells::tetra_moments(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
+    }, reinterpret_cast<VolumeMoments*>(buf));
 
-  // reference cell_mean_tensions (element areas as reference element_areas): ascending e.
+  // reference cell_mean_tensions (element areas as reference element_areas).
   if (in.T1) {
-    double* A = buf;
-    double* t1 = buf + kBlock;
-    double* ti = buf + 2 * kBlock;
-    cells::TensionSums ts;
-    for (int base = 0; base < m.ne; base += kBlock) {
-      const int e = base + tid;
-      if (e < m.ne) {
-        const long long g = c * m.ne + e;
-        if (in.area) {
-          A[tid] = in.area[g];
-        } else {
-          const Tri t = m.tri[e];
-          A[tid] = membrane::element_area(xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
-        }
-        t1[tid] = in.T1[g];
-        ti[tid] = in.b_is_T_iso ? in.b[g] : cells::isotropic_tension(in.T1[g], in.b[g]);
+    const cells::TensionSums ts = block_lane_sum<cells::TensionSums>(m.ne, [&](int e) {
+      const long long g = c * m.ne + e;
+      double A;
+      if (in.area) {
+        A = in.area[g];
+      } else {
+        const Tri t = m.tri[e];
+        A = membrane::element_area(xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
       }
-      __syncthreads();
-      if (tid == 0) {
-        const int n = m.ne - base < kBlock ? m.ne - base : kBlock;
-        for (int k = 0; k < n; ++k) ts.add(A[k], t1[k], ti[k]);
-      }
-      __syncthreads();
-    }
+      const double Ti = in.b_is_T_iso ? in.b[g] : cells::isotropic_tension(in.T1[g], in.b[g]);
+      return cells::tension_term(A, in.T1[g], Ti);
+    }, reinterpret_cast<cells::TensionSums*>(buf));
     r.T1 = ts.mean_T1();
     r.T_iso = ts.mean_T_iso();
   }

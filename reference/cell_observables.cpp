@@ -5,6 +5,7 @@
 
 #include "core/cells/inertia.hpp"
 #include "core/cells/observable_sums.hpp"
+#include "core/lane_sum.hpp"
 #include "core/membrane/volume_constraint.hpp"
 #include "reference/membrane_volume.hpp"
 
@@ -60,10 +61,9 @@ void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<V
   for (int c = 0; c < nc; ++c) {
     const size_t o = static_cast<size_t>(c) * nn;
     const Vec3 xc = cell_centroid(x.data() + o, nn);
-    Sym3 s{};
-    for (int i = 0; i < nn; ++i)  // fixed order
-      s += cells::stresslet_integrand(x[o + i] - xc, q_on_fluid[o + i], v[o + i], n[o + i], A[o + i], mu0, lambda);
-    S[c] = s;
+    S[c] = lane_sum<Sym3>(nn, [&](int i) {  // core/lane_sum.hpp order
+      return cells::stresslet_integrand(x[o + i] - xc, q_on_fluid[o + i], v[o + i], n[o + i], A[o + i], mu0, lambda);
+    });
   }
 }
 
@@ -77,9 +77,10 @@ ParticleStress particle_stress(const std::vector<Sym3>& S, double box_volume, do
 }
 
 cells::VolumeMoments cell_volume_moments(const membrane::TriMesh& mesh, const Vec3* x, Vec3 origin) {
-  cells::VolumeMoments m;
-  for (const Tri& t : mesh.elements) m = m + cells::tetra_moments(origin, x[t.v[0]], x[t.v[1]], x[t.v[2]]);
-  return m;
+  return lane_sum<cells::VolumeMoments>(mesh.num_elements(), [&](int e) {
+    const Tri& t = mesh.elements[e];
+    return cells::tetra_moments(origin, x[t.v[0]], x[t.v[1]], x[t.v[2]]);
+  });
 }
 
 std::vector<cells::EquivalentEllipsoid> cell_shapes(const membrane::TriMesh& mesh, const std::vector<Vec3>& x) {
@@ -116,9 +117,10 @@ std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector
   std::vector<CellTensions> out(nc);
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nc; ++c) {
-    cells::TensionSums t;
-    for (size_t g = static_cast<size_t>(c) * num_elements; g < static_cast<size_t>(c + 1) * num_elements; ++g)
-      t.add(element_area[g], T1[g], T_iso[g]);
+    const size_t o = static_cast<size_t>(c) * num_elements;
+    const cells::TensionSums t = lane_sum<cells::TensionSums>(num_elements, [&](int e) {
+      return cells::tension_term(element_area[o + e], T1[o + e], T_iso[o + e]);
+    });
     out[c] = {t.mean_T1(), t.mean_T_iso()};
   }
   return out;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/lane_sum.hpp"
 #include "core/membrane/cell_centroid.hpp"
 #include "core/membrane/volume_constraint.hpp"
 
@@ -20,9 +21,7 @@ double cell_volume(const membrane::TriMesh& mesh, const Vec3* x) {
     const Tri& t = mesh.elements[e];
     v[e] = membrane::element_volume(o, x[t.v[0]], x[t.v[1]], x[t.v[2]]);
   }
-  double s = 0.0;
-  for (double a : v) s += a;  // fixed order
-  return s;
+  return lane_sum<double>(ne, [&v](int e) { return v[e]; });  // core/lane_sum.hpp order
 }
 
 double cell_area(const membrane::TriMesh& mesh, const Vec3* x) {
@@ -33,9 +32,7 @@ double cell_area(const membrane::TriMesh& mesh, const Vec3* x) {
     const Tri& t = mesh.elements[e];
     a[e] = membrane::element_area(x[t.v[0]], x[t.v[1]], x[t.v[2]]);
   }
-  double s = 0.0;
-  for (double b : a) s += b;
-  return s;
+  return lane_sum<double>(ne, [&a](int e) { return a[e]; });
 }
 
 void cell_volume_gradient(const membrane::MembraneReference& ref, const Vec3* x, std::vector<Vec3>& g) {
@@ -69,8 +66,7 @@ VolumeRestoreResult restore_volume(const membrane::MembraneReference& ref, Vec3*
   double s = 0.0;
   while (std::fabs(V / V0 - 1.0) > rel_tol && r.iterations < max_iter) {
     cell_volume_gradient(ref, x, g);
-    double dVds = 0.0;
-    for (int i = 0; i < nn; ++i) dVds += dot(g[i], d[i]);
+    const double dVds = lane_sum<double>(nn, [&](int i) { return dot(g[i], d[i]); });
     s -= (V - V0) / dVds;  // Newton step on V(s) = V0
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < nn; ++i) x[i] = x_start[i] + s * d[i];

@@ -1,8 +1,8 @@
 #pragma once
 // Pointwise pieces and fixed-order accumulators of the cell observables (reference/
 // cell_observables.cpp and gpu/gpu_observables.cu call these; docs/method/05-cell-observables.md).
-// An accumulator is fed its terms one at a time in the caller's fixed order (incidence list,
-// element order), so both backends add the same terms in the same order. Host and device.
+// The nodal accumulator is fed its terms in the CSR incidence order; the per-cell sums use the
+// order of core/lane_sum.hpp. Both backends add the same terms in the same order. Host and device.
 #include "core/platform.hpp"
 #include "core/vec3.hpp"
 
@@ -28,15 +28,20 @@ struct NodalAreaNormal {
 RBC_HD_INLINE double isotropic_tension(double T1, double T2) { return 0.5 * (T1 + T2); }
 
 // Area-weighted means over a cell's elements: sum_e A_e T_e / sum_e A_e for T1 and T_iso.
+// One element's term is tension_term(A_e, T1_e, T_iso_e); terms add componentwise (the cell's
+// sum is in the order of core/lane_sum.hpp).
 struct TensionSums {
   double a = 0.0, t1 = 0.0, ti = 0.0;
-  RBC_HD_INLINE void add(double area, double T1, double T_iso) {
-    a += area;
-    t1 += area * T1;
-    ti += area * T_iso;
-  }
   RBC_HD_INLINE double mean_T1() const { return t1 / a; }
   RBC_HD_INLINE double mean_T_iso() const { return ti / a; }
 };
+
+RBC_HD_INLINE TensionSums tension_term(double area, double T1, double T_iso) {
+  return {area, area * T1, area * T_iso};
+}
+
+RBC_HD_INLINE TensionSums operator+(const TensionSums& p, const TensionSums& q) {
+  return {p.a + q.a, p.t1 + q.t1, p.ti + q.ti};
+}
 
 }  // namespace rbc::cells
