@@ -7,4 +7,5 @@ rbc_add_test(test_membrane SOURCES
   test_membrane_bending.cpp
   test_membrane_volume.cpp
   test_membrane_laplace.cpp
-  test_membrane_threads.cpp)
+  test_membrane_threads.cpp
+  test_lane_sum.cpp)
