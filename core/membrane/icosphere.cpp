@@ -1,6 +1,7 @@
 // Icosahedral subdivision: start from the regular icosahedron, split every triangle into
 // four through its edge midpoints, project the midpoints onto the sphere; repeat L times.
 #include "core/membrane/icosphere.hpp"
+#include "core/membrane/mesh_order.hpp"
 
 #include <cmath>
 #include <map>
@@ -63,7 +64,7 @@ TriMesh make_icosphere(int level, double radius) {
   TriMesh m = icosahedron();
   for (int l = 0; l < level; ++l) m = subdivide(m);
   for (Vec3& x : m.x) x = radius * x;
-  return m;
+  return morton_ordered(m);  // spatially coherent numbering (mesh_order.hpp)
 }
 
 }  // namespace rbc::membrane

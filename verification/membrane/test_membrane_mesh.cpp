@@ -2,12 +2,18 @@
 // Evans-Fung geometry vs exact values, quality, and bad-input errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "core/membrane/evans_fung.hpp"
 #include "core/membrane/icosphere.hpp"
+#include "core/membrane/mesh_order.hpp"
 #include "core/membrane/mesh_quality.hpp"
 #include "core/membrane/mesh_topology.hpp"
 
@@ -114,4 +120,42 @@ TEST(MembraneMesh, BadLevelIsInputError) {
       EXPECT_NE(m.find("0..5"), std::string::npos) << m;
     }
   }
+}
+
+// Morton numbering (core/membrane/mesh_order.hpp, decision 34): a renumbering of the same
+// surface that puts consecutive nodes close together. The level-4 sphere's node spacing is
+// about 0.07 radius; a scattered numbering puts consecutive nodes about 4/3 radius apart on
+// average (two random points on the unit sphere), the Morton order within a few spacings.
+TEST(MembraneMesh, MortonOrderRenumbersTheSameSurfaceCoherently) {
+  const TriMesh m = make_icosphere(4);  // already in Morton order
+  // A scattered numbering of the same surface: nodes and elements permuted at random.
+  std::mt19937 rng(3);
+  std::vector<int> perm(m.num_nodes());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);  // new index of old node i: perm[i]
+  TriMesh p;
+  p.x.resize(m.x.size());
+  for (int i = 0; i < m.num_nodes(); ++i) p.x[perm[i]] = m.x[i];
+  for (const Tri& t : m.elements) p.elements.push_back(Tri{{perm[t.v[0]], perm[t.v[1]], perm[t.v[2]]}});
+  std::shuffle(p.elements.begin(), p.elements.end(), rng);
+
+  const TriMesh o = morton_ordered(p);
+  ASSERT_EQ(o.num_nodes(), m.num_nodes());
+  ASSERT_EQ(o.num_elements(), m.num_elements());
+  // The Morton order depends on the positions only: the scrambled mesh comes back as m.
+  for (int i = 0; i < m.num_nodes(); ++i) ASSERT_EQ(norm(o.x[i] - m.x[i]), 0.0) << "node " << i;
+  const MeshQuality qm = mesh_quality(m), qo = mesh_quality(o);
+  EXPECT_NEAR(qo.volume, qm.volume, 1e-13);  // same triangles, same orientation: round-off only
+  EXPECT_NEAR(qo.area, qm.area, 1e-13);
+  EXPECT_EQ(build_topology(o).num_edges(), build_topology(m).num_edges());
+
+  auto mean_step = [](const TriMesh& t) {
+    double s = 0;
+    for (int i = 1; i < t.num_nodes(); ++i) s += norm(t.x[i] - t.x[i - 1]);
+    return s / (t.num_nodes() - 1);
+  };
+  std::printf("  mean distance of consecutive nodes [radius]: %.3f scattered, %.3f Morton\n", mean_step(p),
+              mean_step(o));
+  EXPECT_GT(mean_step(p), 1.0);
+  EXPECT_LT(mean_step(o), 0.25);
 }
