@@ -110,17 +110,21 @@ __device__ double block_volume(const MeshView& m, const Vec3* xc, BlockShared& s
   }, sh);
 }
 
-// reference cell_volume_gradient: per-element dV/dx_a into ge (3 ne), gathered per node into g (nn).
-__device__ void block_volume_gradient(const MeshView& m, const Vec3* xc, Vec3* ge, Vec3* g, BlockShared& sh) {
+// reference cell_volume_gradient: g_i = sum over the node's incidences (CSR order) of the
+// element's dV/dx at that corner. The reference stores the per-element gradients first; here each
+// is recomputed at its incidence (same function, same inputs: same bits), so no per-element
+// scratch goes through memory.
+__device__ void block_volume_gradient(const MeshView& m, const Vec3* xc, Vec3* g, BlockShared& sh) {
   const Vec3 o = block_centroid(xc, m.nn, sh);
-  for (int e = threadIdx.x; e < m.ne; e += blockDim.x) {
-    const Tri t = m.tri[e];
-    membrane::element_volume_gradient(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], &ge[3 * e]);
-  }
-  __syncthreads();
   for (int i = threadIdx.x; i < m.nn; i += blockDim.x) {
     Vec3 s{};
-    for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) s += ge[m.ie_ent[j]];
+    for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) {
+      const int ent = m.ie_ent[j];
+      const Tri t = m.tri[ent / 3];
+      Vec3 ge[3];
+      membrane::element_volume_gradient(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], ge);
+      s += ge[ent % 3];
+    }
     g[i] = s;
   }
   __syncthreads();
@@ -167,7 +171,6 @@ __global__ void __launch_bounds__(kBlock) gather(MeshView m, long long total, co
 // ---- volume projection ------------------------------------------------------------------------
 
 struct RestoreScratch {
-  Vec3* ge;    // 3 ne per cell
   Vec3* d;     // nn per cell: fixed direction dV/dx at the start
   Vec3* g;     // nn per cell: dV/dx at the current iterate
   Vec3* x0;    // nn per cell: start positions
@@ -182,17 +185,16 @@ __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3
   __shared__ BlockShared sh;
   const long long c = blockIdx.x;
   Vec3* xc = x + c * m.nn;
-  Vec3* ge = w.ge + 3 * c * m.ne;
   Vec3 *d = w.d + c * m.nn, *g = w.g + c * m.nn, *x0 = w.x0 + c * m.nn;
 
   double V = block_volume(m, xc, sh);
-  block_volume_gradient(m, xc, ge, d, sh);
+  block_volume_gradient(m, xc, d, sh);
   for (int i = threadIdx.x; i < m.nn; i += blockDim.x) x0[i] = xc[i];
   __syncthreads();
   double s = 0.0;  // the same value in every thread
   int it = 0;
   while (fabs(V / V0 - 1.0) > rel_tol && it < max_iter) {
-    block_volume_gradient(m, xc, ge, g, sh);
+    block_volume_gradient(m, xc, g, sh);
     const double dVds = cell_sum<double>(m.nn, [g, d](int i) { return dot(g[i], d[i]); }, sh);
     s -= (V - V0) / dVds;  // Newton step on V(s) = V0
     for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + s * d[i];
@@ -219,7 +221,7 @@ struct GpuMembrane::Impl {
   DeviceBuffer<Vec3> fe, fb, fp;
   DeviceBuffer<double> l1, l2, T1, T2, theta;
   // volume scratch
-  DeviceBuffer<Vec3> ge, vd, vg, vx0;
+  DeviceBuffer<Vec3> vd, vg, vx0;
   DeviceBuffer<int> iterations;
   // host-wrapper staging
   DeviceBuffer<Vec3> hx, hf;
@@ -350,13 +352,12 @@ void GpuMembrane::restore_volumes(Vec3* d_x, int ncells, double rel_tol) {
   Impl& p = *impl_;
   p.check(ncells);
   const std::size_t nc = static_cast<std::size_t>(ncells);
-  p.ge.resize(3 * nc * p.ne());
   p.vd.resize(nc * p.nn());
   p.vg.resize(nc * p.nn());
   p.vx0.resize(nc * p.nn());
   p.iterations.resize(nc);
   if (ncells == 0) return;
-  const RestoreScratch w{p.ge.data(), p.vd.data(), p.vg.data(), p.vx0.data(), p.iterations.data()};
+  const RestoreScratch w{p.vd.data(), p.vg.data(), p.vx0.data(), p.iterations.data()};
   restore_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(p.view(), d_x, p.ref.volume0, rel_tol,
                                                                     kMaxNewton, w);
   RBC_CUDA_CHECK_LAUNCH();
