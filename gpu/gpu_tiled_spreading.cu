@@ -76,6 +76,7 @@ __global__ void __launch_bounds__(kTileNodes)
   __shared__ int n_homes, n_cand;
   __shared__ unsigned cand[kCap];
   __shared__ TileStencil s_st[kChunk];
+  __shared__ ibm::TileRowMasks s_rows[kChunk];
   __shared__ Vec3 s_F[kChunk];
   const int tile = list[blockIdx.x];
   const int tx = tile % t.ntx, ty = (tile / t.ntx) % t.nty, tz = tile / (t.ntx * t.nty);
@@ -93,6 +94,8 @@ __global__ void __launch_bounds__(kTileNodes)
   __syncthreads();
   int x, y, z;
   const bool inside = tile_node(g, t, tile, threadIdx.x, x, y, z);
+  const int x0 = tx * T, y0 = ty * T, z0 = tz * T;  // the tile's first node
+  const int lx = x - x0, ly = y - y0, lz = z - z0;
   double fx = 0.0, fy = 0.0, fz = 0.0;
   const int C = n_cand;
   if (C <= kCap) {
@@ -125,12 +128,14 @@ __global__ void __launch_bounds__(kTileNodes)
       const int len = min(kChunk, C - c0);
       if (static_cast<int>(threadIdx.x) < len) {
         const unsigned m = cand[c0 + threadIdx.x];
-        s_st[threadIdx.x] = st[m];
+        const TileStencil sm = st[m];
+        s_st[threadIdx.x] = sm;
+        s_rows[threadIdx.x] = ibm::tile_row_masks(sm, g, x0, y0, z0);
         s_F[threadIdx.x] = F[m];
       }
       __syncthreads();
       if (inside)
-        for (int j = 0; j < len; ++j) ibm::add_marker_at_node(s_st[j], s_F[j], g, x, y, z, fx, fy, fz);
+        for (int j = 0; j < len; ++j) ibm::add_marker_at_local_node(s_st[j], s_rows[j], s_F[j], lx, ly, lz, fx, fy, fz);
       __syncthreads();
     }
   } else if (inside) {
@@ -144,7 +149,8 @@ __global__ void __launch_bounds__(kTileNodes)
         if (cur[h] < home_e[h] && sorted_m[cur[h]] < bm) bm = sorted_m[cur[h]], best = h;
       if (best < 0) break;
       ++cur[best];
-      ibm::add_marker_at_node(st[bm], F[bm], g, x, y, z, fx, fy, fz);
+      const TileStencil sm = st[bm];
+      ibm::add_marker_at_local_node(sm, ibm::tile_row_masks(sm, g, x0, y0, z0), F[bm], lx, ly, lz, fx, fy, fz);
     }
   }
   if (!inside) return;

@@ -7,9 +7,10 @@
 //  - the home tiles whose markers can reach a tile: up to two tiles below in each axis (a
 //    4-wide stencil spans at most three tiles when the last, partial tile is 1 or 2 wide);
 //  - one marker's contribution at one node: its stencil entries that land on the node, in
-//    ascending k = kx + 4 (ky + 4 kz), with D = (phi_x phi_y) phi_z as ibm::stencil_node.
-// Walking the candidate markers in ascending index and calling add_marker_at_node gives the
-// node the reference's sum in ascending slot 64 m + k (core/ibm/gather_node_force.hpp).
+//    ascending k = kx + 4 (ky + 4 kz), with D = (phi_x phi_y) phi_z as ibm::stencil_node; the
+//    rows are matched to the tile once per (marker, tile) (tile_row_masks).
+// Walking the candidate markers in ascending index and calling add_marker_at_local_node gives
+// the node the reference's sum in ascending slot 64 m + k (core/ibm/gather_node_force.hpp).
 #include "core/ibm/marker_stencil.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/platform.hpp"
@@ -77,22 +78,37 @@ RBC_HD_INLINE int candidate_homes(const TileGrid& t, int tx, int ty, int tz, int
   return h;
 }
 
-// Add marker (s, F)'s entries at node (x, y, z) to (fx, fy, fz), ascending k.
-RBC_HD_INLINE void add_marker_at_node(const TileStencil& s, Vec3 F, const Grid& g, int x, int y, int z, double& fx,
-                                      double& fy, double& fz) {
-  bool mx[4], my[4], mz[4], any_x = false, any_y = false, any_z = false;
+// Which stencil rows of a marker land on which local coordinate of one tile: bit k of
+// x[l] is set when row k along x (wrapped) is the tile's local column l, likewise y (after the
+// wall mirror) and z. Computed once per (candidate, tile); rows outside the tile set no bit.
+struct TileRowMasks {
+  unsigned char x[kTileEdge], y[kTileEdge], z[kTileEdge];
+};
+
+RBC_HD_INLINE TileRowMasks tile_row_masks(const TileStencil& s, const Grid& g, int x0, int y0, int z0) {
+  TileRowMasks r{};
   for (int k = 0; k < 4; ++k) {
-    mx[k] = wrap_periodic(s.fx + k, g.nx) == x, any_x = any_x || mx[k];
-    my[k] = mirror_row(s.fy + k, g.ny) == y, any_y = any_y || my[k];
-    mz[k] = wrap_periodic(s.fz + k, g.nz) == z, any_z = any_z || mz[k];
+    const int lx = wrap_periodic(s.fx + k, g.nx) - x0, ly = mirror_row(s.fy + k, g.ny) - y0,
+              lz = wrap_periodic(s.fz + k, g.nz) - z0;
+    if (lx >= 0 && lx < kTileEdge) r.x[lx] |= static_cast<unsigned char>(1u << k);
+    if (ly >= 0 && ly < kTileEdge) r.y[ly] |= static_cast<unsigned char>(1u << k);
+    if (lz >= 0 && lz < kTileEdge) r.z[lz] |= static_cast<unsigned char>(1u << k);
   }
-  if (!(any_x && any_y && any_z)) return;
+  return r;
+}
+
+// Add marker (s, F)'s entries at the tile's local node (lx, ly, lz) to (fx, fy, fz), in
+// ascending k = kx + 4 (ky + 4 kz) (the order of ibm::stencil_node).
+RBC_HD_INLINE void add_marker_at_local_node(const TileStencil& s, const TileRowMasks& r, Vec3 F, int lx, int ly,
+                                            int lz, double& fx, double& fy, double& fz) {
+  const unsigned bx = r.x[lx], by = r.y[ly], bz = r.z[lz];
+  if (!(bx && by && bz)) return;
   for (int kz = 0; kz < 4; ++kz) {
-    if (!mz[kz]) continue;
+    if (!(bz >> kz & 1u)) continue;
     for (int ky = 0; ky < 4; ++ky) {
-      if (!my[ky]) continue;
+      if (!(by >> ky & 1u)) continue;
       for (int kx = 0; kx < 4; ++kx) {
-        if (!mx[kx]) continue;
+        if (!(bx >> kx & 1u)) continue;
         const double D = (s.wx[kx] * s.wy[ky]) * s.wz[kz];
         fx += D * F.x;
         fy += D * F.y;

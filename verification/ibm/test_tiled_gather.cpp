@@ -57,13 +57,16 @@ std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, cons
         std::vector<int> cand;
         for (int h = 0; h < nh; ++h) cand.insert(cand.end(), bin[homes[h]].begin(), bin[homes[h]].end());
         std::sort(cand.begin(), cand.end());
+        std::vector<TileRowMasks> rows;
+        for (int m : cand) rows.push_back(tile_row_masks(st[m], g, tx * kTileEdge, ty * kTileEdge, tz * kTileEdge));
         for (int lz = 0; lz < kTileEdge; ++lz)
           for (int ly = 0; ly < kTileEdge; ++ly)
             for (int lx = 0; lx < kTileEdge; ++lx) {
               const int x = tx * kTileEdge + lx, y = ty * kTileEdge + ly, z = tz * kTileEdge + lz;
               if (x >= g.nx || y >= g.ny || z >= g.nz) continue;
               double fx = 0, fy = 0, fz = 0;
-              for (int m : cand) add_marker_at_node(st[m], F[m], g, x, y, z, fx, fy, fz);
+              for (std::size_t j = 0; j < cand.size(); ++j)
+                add_marker_at_local_node(st[cand[j]], rows[j], F[cand[j]], lx, ly, lz, fx, fy, fz);
               const std::size_t n = g.index(x, y, z);
               field[n] = fx, field[N + n] = fy, field[2 * N + n] = fz;
             }
