@@ -188,7 +188,7 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   double* field = device_of(fluid).device_force_field();
   d.clock.begin(kMembrane);
   d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
-  d.membrane.membrane_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
+  d.membrane.membrane_node_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
   d.scale(d.f.data(), d.Gs * d.a0, d.F.data());
   d.clock.end(kMembrane);
   d.clock.begin(kSpreading);
@@ -248,6 +248,8 @@ bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
 run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpeeds& walls) {
   Impl& d = *d_;
   d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
+  d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());  // the tensions at the current positions
+  d.membrane.element_diagnostics(d.x_a0.data(), d.nc);
   const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
   return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
 }

@@ -45,7 +45,8 @@ unsigned grid_of(long long n) { return static_cast<unsigned>((n + kBlock - 1) / 
 
 // ---- (1) per-item passes -------------------------------------------------------------------
 
-// In-plane elasticity (reference elements_loop): forces f_a = -dW/dx_a, stretches, tensions.
+// In-plane elasticity (reference elements_loop): forces f_a = -dW/dx_a (skipped when fe is null),
+// stretches, tensions.
 template <class Law>
 __global__ void __launch_bounds__(kBlock)
     element_pass(Law law, MeshView m, const Vec3* __restrict__ x, long long total, Vec3* __restrict__ fe,
@@ -57,7 +58,8 @@ __global__ void __launch_bounds__(kBlock)
   const Tri t = m.tri[e];
   const Vec3* xc = x + c * m.nn;
   const membrane::TriangleResult r = membrane::triangle_element(law, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], m.elem[e]);
-  for (int k = 0; k < 3; ++k) fe[3 * g + k] = r.f[k];
+  if (fe)
+    for (int k = 0; k < 3; ++k) fe[3 * g + k] = r.f[k];
   l1[g] = r.lambda1;
   l2[g] = r.lambda2;
   T1[g] = r.T1;
@@ -76,7 +78,8 @@ __global__ void __launch_bounds__(kBlock) edge_pass(MeshView m, double kb, const
   const Vec3* xc = x + c * m.nn;
   const membrane::BendingResult r =
       membrane::bending_edge(kb, m.angle0[k], xc[s.v[0]], xc[s.v[1]], xc[s.v[2]], xc[s.v[3]]);
-  for (int j = 0; j < 4; ++j) fb[4 * g + j] = r.f[j];
+  if (fb)
+    for (int j = 0; j < 4; ++j) fb[4 * g + j] = r.f[j];
   theta[g] = r.theta;
 }
 
@@ -168,6 +171,54 @@ __global__ void __launch_bounds__(kBlock) gather(MeshView m, long long total, co
   f[g] = s;
 }
 
+// ---- (3) fused node forces -----------------------------------------------------------------------
+
+// Per-cell V and the centroid it used, for the penalty term (reference volume_penalty_pass).
+__global__ void __launch_bounds__(kBlock) cell_volume_kernel(MeshView m, const Vec3* __restrict__ x,
+                                                             double* __restrict__ V, Vec3* __restrict__ o) {
+  __shared__ BlockShared sh;
+  const long long c = blockIdx.x;
+  Vec3 oc;
+  const double Vc = block_volume(m, x + c * m.nn, sh, &oc);
+  if (threadIdx.x == 0) V[c] = Vc, o[c] = oc;
+}
+
+// One thread per (cell, node): the contributions that (1) stores per item, recomputed at each
+// incidence and added in gather's order (elastic, bending, penalty; CSR order within each):
+// same functions, same inputs, same sums, with nothing per item going through memory. kb = 0
+// skips bending, V = nullptr the penalty.
+template <class Law>
+__global__ void __launch_bounds__(kBlock)
+    node_forces(Law law, MeshView m, double kb, double kV, double V0, const double* __restrict__ V,
+                const Vec3* __restrict__ o, const Vec3* __restrict__ x, long long total, Vec3* __restrict__ f) {
+  const long long g = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
+  if (g >= total) return;
+  const long long c = g / m.nn;
+  const int i = static_cast<int>(g % m.nn);
+  const Vec3* xc = x + c * m.nn;
+  Vec3 s{};
+  for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) {
+    const int ent = m.ie_ent[j], e = ent / 3;
+    const Tri t = m.tri[e];
+    s += membrane::triangle_element(law, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], m.elem[e]).f[ent % 3];
+  }
+  if (kb != 0.0)
+    for (int j = m.id_off[i]; j < m.id_off[i + 1]; ++j) {
+      const int ent = m.id_ent[j], k = ent / 4;
+      const EdgeStencil e = m.edge[k];
+      s += membrane::bending_edge(kb, m.angle0[k], xc[e.v[0]], xc[e.v[1]], xc[e.v[2]], xc[e.v[3]]).f[ent % 4];
+    }
+  if (V)
+    for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) {
+      const int ent = m.ie_ent[j];
+      const Tri t = m.tri[ent / 3];
+      Vec3 ge[3];
+      membrane::element_volume_gradient(o[c], xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], ge);
+      s += membrane::volume_penalty_force(kV, V[c], V0, ge[ent % 3]);
+    }
+  f[g] = s;
+}
+
 // ---- volume projection ------------------------------------------------------------------------
 
 struct RestoreScratch {
@@ -222,6 +273,8 @@ struct GpuMembrane::Impl {
   DeviceBuffer<double> l1, l2, T1, T2, theta;
   // volume scratch
   DeviceBuffer<Vec3> vd, vg, vx0;
+  DeviceBuffer<double> cell_V;  // fused penalty: per-cell V and centroid
+  DeviceBuffer<Vec3> cell_o;
   DeviceBuffer<int> iterations;
   // host-wrapper staging
   DeviceBuffer<Vec3> hx, hf;
@@ -243,28 +296,30 @@ struct GpuMembrane::Impl {
     return static_cast<int>(x.size() / nn());
   }
 
-  void run_elements(const Vec3* d_x, int ncells) {
+  void run_elements(const Vec3* d_x, int ncells, bool forces = true) {
     const long long n = static_cast<long long>(ncells) * ne();
-    fe.resize(3 * n);
+    if (forces) fe.resize(3 * n);
+    Vec3* fe_out = forces ? fe.data() : nullptr;
     l1.resize(n);
     l2.resize(n);
     T1.resize(n);
     T2.resize(n);
     if (n == 0) return;
     if (params.law == membrane::ElasticLaw::Skalak)
-      element_pass<<<grid_of(n), kBlock>>>(membrane::SkalakLaw{params.C}, view(), d_x, n, fe.data(), l1.data(),
+      element_pass<<<grid_of(n), kBlock>>>(membrane::SkalakLaw{params.C}, view(), d_x, n, fe_out, l1.data(),
                                            l2.data(), T1.data(), T2.data());
     else
-      element_pass<<<grid_of(n), kBlock>>>(membrane::NeoHookeanLaw{}, view(), d_x, n, fe.data(), l1.data(),
+      element_pass<<<grid_of(n), kBlock>>>(membrane::NeoHookeanLaw{}, view(), d_x, n, fe_out, l1.data(),
                                            l2.data(), T1.data(), T2.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
-  void run_edges(const Vec3* d_x, int ncells) {
+  void run_edges(const Vec3* d_x, int ncells, bool forces = true) {
     const long long n = static_cast<long long>(ncells) * nd();
-    fb.resize(4 * n);
+    if (forces) fb.resize(4 * n);
     theta.resize(n);
     if (n == 0) return;
-    edge_pass<<<grid_of(n), kBlock>>>(view(), params.kb_discrete(), d_x, n, fb.data(), theta.data());
+    edge_pass<<<grid_of(n), kBlock>>>(view(), params.kb_discrete(), d_x, n, forces ? fb.data() : nullptr,
+                                      theta.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
   void run_penalty(const Vec3* d_x, int ncells) {
@@ -280,6 +335,32 @@ struct GpuMembrane::Impl {
     gather<<<grid_of(n), kBlock>>>(view(), n, elastic ? fe.data() : nullptr, bending ? fb.data() : nullptr,
                                    penalty ? fp.data() : nullptr, d_f);
     RBC_CUDA_CHECK_LAUNCH();
+  }
+
+  void run_node_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
+    const long long n = static_cast<long long>(ncells) * nn();
+    if (n == 0) return;
+    const double kb = params.kb != 0.0 ? params.kb_discrete() : 0.0;  // kb = 0 -> no bending stage
+    const double* V = nullptr;
+    if (params.kV != 0.0) {
+      cell_V.resize(ncells);
+      cell_o.resize(ncells);
+      cell_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(view(), d_x, cell_V.data(), cell_o.data());
+      RBC_CUDA_CHECK_LAUNCH();
+      V = cell_V.data();
+    }
+    if (params.law == membrane::ElasticLaw::Skalak)
+      node_forces<<<grid_of(n), kBlock>>>(membrane::SkalakLaw{params.C}, view(), kb, params.kV, ref.volume0, V,
+                                          cell_o.data(), d_x, n, d_f);
+    else
+      node_forces<<<grid_of(n), kBlock>>>(membrane::NeoHookeanLaw{}, view(), kb, params.kV, ref.volume0, V,
+                                          cell_o.data(), d_x, n, d_f);
+    RBC_CUDA_CHECK_LAUNCH();
+  }
+  // The per-item stretches, tensions and angles, without the per-item forces.
+  void run_diagnostics(const Vec3* d_x, int ncells) {
+    run_elements(d_x, ncells, false);
+    if (params.kb != 0.0) run_edges(d_x, ncells, false);
   }
 
   // Host wrapper: x -> device, stage(d_x, ncells, d_f), f <- device.
@@ -338,14 +419,18 @@ void GpuMembrane::bending_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
 }
 
 void GpuMembrane::membrane_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
-  Impl& p = *impl_;
-  p.check(ncells);
-  p.run_elements(d_x, ncells);
-  const bool bending = p.params.kb != 0.0;  // kb = 0 -> no bending stage (DESIGN principle 4)
-  const bool penalty = p.params.kV != 0.0;
-  if (bending) p.run_edges(d_x, ncells);
-  if (penalty) p.run_penalty(d_x, ncells);
-  p.run_gather(ncells, true, bending, penalty, d_f);
+  membrane_node_forces(d_x, ncells, d_f);
+  element_diagnostics(d_x, ncells);
+}
+
+void GpuMembrane::membrane_node_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
+  impl_->check(ncells);
+  impl_->run_node_forces(d_x, ncells, d_f);
+}
+
+void GpuMembrane::element_diagnostics(const Vec3* d_x, int ncells) {
+  impl_->check(ncells);
+  impl_->run_diagnostics(d_x, ncells);
 }
 
 void GpuMembrane::restore_volumes(Vec3* d_x, int ncells, double rel_tol) {

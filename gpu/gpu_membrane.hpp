@@ -5,8 +5,10 @@
 // Same stages as reference/membrane_forces.hpp, calling the same core/membrane functions:
 // (1) one thread per (cell, element) / (cell, edge) stores that item's nodal contributions;
 // (2) one thread per (cell, node) gathers them in the fixed CSR order of the node's incidence
-// lists (elastic, then bending, then penalty). Per-cell sums (centroid, volume, dV/ds) run in one
-// thread in the reference's order. No atomics: verification build = reference to 0 ULP.
+// lists (elastic, then bending, then penalty); membrane_node_forces fuses (1) into (2) by
+// recomputing each contribution at its incidence. Per-cell sums (centroid, volume, dV/ds) run
+// in one block per cell in the order of core/lane_sum.hpp. No atomics: verification build =
+// reference to 0 ULP.
 #include <memory>
 #include <vector>
 
@@ -37,6 +39,11 @@ class GpuMembrane {
   // f = elastic (+ bending if kb != 0) (+ volume penalty if kV != 0): the stage selection of
   // reference::MembraneMechanics::membrane_forces. Fills the per-element arrays below.
   void membrane_forces(const Vec3* d_x, int ncells, Vec3* d_f);
+  // The same f in one pass over the nodes (each item's contribution recomputed at its
+  // incidences, same bits), without the per-element arrays: the coupled step's call.
+  void membrane_node_forces(const Vec3* d_x, int ncells, Vec3* d_f);
+  // The per-element (and per-edge, kb != 0) arrays below at x, without the forces.
+  void element_diagnostics(const Vec3* d_x, int ncells);
   void elastic_forces(const Vec3* d_x, int ncells, Vec3* d_f);
   void bending_forces(const Vec3* d_x, int ncells, Vec3* d_f);  // modulus params.kb_discrete()
   // Newton projection of every cell to ref.volume0 (reference::restore_volume, max 20 steps).
