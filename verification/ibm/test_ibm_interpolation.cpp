@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/ibm/delta_cosine4.hpp"
+#include "core/ibm/interpolate_velocity.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "verification/ibm/ibm_test_util.hpp"
@@ -167,4 +169,35 @@ TEST(IbmInterpolation, ReadsOnlyTheField) {
   EXPECT_THROW(reference::interpolate_velocities(u, g, {}, {{1, 7.01, 1}}, v), std::domain_error);
   EXPECT_THROW(reference::interpolate_velocities(u, g, {}, {{1, std::nan(""), 1}}, v), std::domain_error);
   EXPECT_THROW(reference::interpolate_velocities(u, Grid{5, 3, 4}, {}, {}, v), std::invalid_argument);
+}
+
+// interpolate_velocity walks the rows of each axis once; the result must be the entry-by-entry
+// sum over ibm::stencil_node (the order and weights spreading uses) bit for bit, including
+// ghost rows at both walls and markers several periods across the seams.
+TEST(IbmInterpolation, EqualsTheStencilNodeSumBitForBit) {
+  const Grid g{9, 7, 6};
+  const std::size_t N = g.nodes();
+  std::vector<double> u(3 * N);
+  for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::sin(0.37 * static_cast<double>(i)) * (1 + i % 7);
+  const double top = 0.013, bottom = -0.021;
+  int checked = 0;
+  for (double X : {-20.3, 0.2, 4.71, 8.99})
+    for (double Y : {-0.9, 0.0, 0.45, 3.3, 6.5, 7.0, 7.8})
+      for (double Z : {-13.1, 0.5, 5.97, 17.2}) {
+        const Vec3 P{X, Y, Z};
+        const ibm::MarkerStencil st = ibm::marker_stencil(P);
+        Vec3 v{0, 0, 0};
+        for (int k = 0; k < ibm::kStencilNodes; ++k) {
+          const ibm::StencilNode e = ibm::stencil_node(st, g, k);
+          double ux = u[e.node], uy = u[N + e.node], uz = u[2 * N + e.node];
+          if (e.side != 0) ux = -ux, uy = -uy, uz = 2.0 * (e.side > 0 ? top : bottom) - uz;
+          v.x += e.D * ux, v.y += e.D * uy, v.z += e.D * uz;
+        }
+        const Vec3 w = ibm::interpolate_velocity(u.data(), g, top, bottom, P);
+        EXPECT_EQ(w.x, v.x) << X << " " << Y << " " << Z;
+        EXPECT_EQ(w.y, v.y);
+        EXPECT_EQ(w.z, v.z);
+        ++checked;
+      }
+  EXPECT_EQ(checked, 112);
 }
