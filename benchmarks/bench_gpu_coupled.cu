@@ -8,10 +8,10 @@
 //
 // Byte models (minimum DRAM/L2 traffic per item and call; FP64):
 //   fluid step with force, tau and u: 2*19*8 + 24 + 8 + 24 = 360 B/node
-//   membrane, per element: 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 read,
-//     3 forces 72 + lambda1,2, T1,2 32 written = 228 B; per edge (bending): 4 positions 96 +
-//     stencil 16 + cos/sin theta0 16 read, 4 forces 96 + theta 8 written = 232 B; per node
-//     gather: ~6 element + ~6 edge contributions 288 + CSR 48 read, 24 written = 360 B
+//   membrane (one fused pass over the nodes, gpu_membrane membrane_node_forces), L1/L2 reads per
+//     incidence: element 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 = 124 B (3 per
+//     element), edge 4 positions 96 + stencil 16 + cos/sin theta0 16 = 128 B (4 per edge), CSR
+//     entry 4 B; per node CSR offsets 16 B and the force 24 B written. DRAM minimum: 48 B per node.
 //   spreading (sorted gather), per marker: 64 contributions written (key 4, slot 4, D 8) 1024 B,
 //     radix sort of 64 (key, value) pairs (8 B) over ceil(bits/8) passes, read + write,
 //     the gather reading 64 (slot 4, D 8) 768 B; field writes counted per touched node (24 B)
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   const double passes = std::ceil(bits / 8.0);
   const double B_spread = 1024 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
   const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
-  const double B_membrane = ne * 228 + nd * 232 + static_cast<double>(M) * 360;
+  const double B_membrane = 3 * ne * (124 + 4) + 4 * nd * (128 + 4) + static_cast<double>(M) * 40;
   const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M, per_node_lbm = (mem0 - mem_lbm) / N;
   const double card = 80e9;
   const double markers_per_node = M / N;  // fixed phi and resolution
