@@ -8,6 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "core/analysis/lsq_harmonic.hpp"
 #include "core/analysis/rheology_analysis.hpp"
@@ -76,6 +80,29 @@ void initialise_at_rest(FluidSolver& solver) {
 }
 
 namespace {
+
+// The first sampled quantity that is not finite, or nullptr (a diverged run, docs/stability.md).
+const char* first_non_finite(double wall_stress, const CellObservables* c) {
+  if (!std::isfinite(wall_stress)) return "wall_stress";
+  if (!c) return nullptr;
+  const std::pair<const char*, double> v[] = {{"mu_sp", c->mu_sp},     {"N1", c->N1},       {"N2", c->N2},
+                                              {"taylor_D", c->taylor_D}, {"a_max", c->a_max}, {"theta", c->theta},
+                                              {"T1", c->T1},           {"T_iso", c->T_iso}};
+  for (const auto& [name, x] : v)
+    if (!std::isfinite(x)) return name;
+  return nullptr;
+}
+
+std::string instability_message(const std::string& what, double t, long long step) {
+  std::ostringstream o;
+  o << "numerical instability at t = " << t << " (step " << step << "): " << what
+    << (what.find(' ') == std::string::npos ? " is not finite" : "")
+    << ". The usual cause is a membrane too stiff for the explicit coupling: keep the membrane "
+       "stability number K dt/(mu0 h) that `rbcrheo info` prints below about 46 (raise cells.Ca0 or "
+       "domain.a0_nodes, lower fluid.Re, or coarsen cells.mesh_level; docs/stability.md). "
+       "timeseries.csv keeps the rows up to here; no summary.json is written.";
+  return o.str();
+}
 
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
@@ -164,6 +191,10 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       const double tw = 0.5 * (wall_stress_ratio(previous, g, u.mu0, u.gamma_dot0) +
                                wall_stress_ratio(solver.last_wall_exchange(), g, u.mu0, u.gamma_dot0));
       const double t = n * u.gamma_dot0, gd = shear.gamma_dot_ratio(static_cast<double>(n));
+      if (const char* bad = first_non_finite(tw, cells ? &obs : nullptr)) {
+        ts.flush();  // the rows so far stay for diagnosis; no summary.json is written
+        throw std::runtime_error(instability_message(bad, t, n));
+      }
       ts << t << "," << gd << "," << tw;
       if (cells)
         ts << "," << obs.mu_sp << "," << obs.N1 << "," << obs.N2 << "," << obs.taylor_D << "," << obs.a_max << ","
@@ -177,7 +208,12 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     }
     if (n + 1 >= next_sample) previous = solver.last_wall_exchange();  // half of the next row
     if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
-      cells->advect(solver, shear.walls(n + 1.0));
+      try {
+        cells->advect(solver, shear.walls(n + 1.0));
+      } catch (const std::domain_error& e) {  // a marker not finite or beyond a wall
+        ts.flush();
+        throw std::runtime_error(instability_message(e.what(), (n + 1) * u.gamma_dot0, n + 1));
+      }
       cells->update_viscosity(solver);
     }
     const double t_int = (n + 1) * u.gamma_dot0;  // fields are at integer time n + 1

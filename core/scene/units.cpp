@@ -6,6 +6,7 @@
 
 #include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
+#include "core/membrane/mesh_quality.hpp"
 
 namespace rbc {
 
@@ -49,6 +50,13 @@ LatticeUnits derive_units(const scene::Scene& s) {
   u.Gs = u.mu0 * u.gamma_dot0 * u.a0 / s.Ca0;
   u.kb_star = s.kb / (s.Gs * s.a0 * s.a0);
   u.membrane_stiffness_per_step = u.Gs / u.nu0;
+  if (s.has_cells()) {
+    // Small-strain area modulus: Skalak K = Gs (1 + 2C); neo-Hookean K = 3 Gs (surface Poisson ratio 1/2).
+    const double K = s.law == "skalak" ? u.Gs * (1 + 2 * s.C) : 3 * u.Gs;
+    u.area_stiffness_per_step = K / u.nu0;
+    u.mesh_spacing = u.a0 * membrane::mesh_quality(cells::reference_shape(s)).edge_mean;
+    u.membrane_stability_number = u.area_stiffness_per_step / u.mesh_spacing;
+  }
 
   std::ostringstream o;
   if (s.tau0 < kMinTau) {
@@ -71,6 +79,16 @@ LatticeUnits derive_units(const scene::Scene& s) {
   if (u.Ma_wall > kWarnWallMach) {
     std::ostringstream w;
     w << "wall Mach number " << u.Ma_wall << " > " << kWarnWallMach << ": compressibility error ~ Ma^2";
+    u.warnings.push_back(w.str());
+  }
+  if (s.has_cells() && u.membrane_stability_number > kStableMembraneNumber) {
+    std::ostringstream w;
+    w << "membrane stability number K dt/(mu0 h) = " << u.membrane_stability_number << " (from cells.Ca0 = " << s.Ca0
+      << ", cells.law = " << s.law;
+    if (s.law == "skalak") w << ", cells.C = " << s.C;
+    w << ", cells.mesh_level = " << s.mesh_level << ") is above " << kStableMembraneNumber
+      << ", the largest measured stable; runs diverged from " << kUnstableMembraneNumber
+      << " (docs/stability.md): raise cells.Ca0 or domain.a0_nodes, lower fluid.Re, or coarsen the mesh";
     u.warnings.push_back(w.str());
   }
   if (u.sample_every < 1.0) {
@@ -142,6 +160,13 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
     row("Gs [lattice]", u.Gs, "mu0 gamma_dot0 a0 / Ca0");
     row("kb / (Gs a0^2)", u.kb_star, "from kb, Gs, a0 [SI]");
     row("membrane stiffness / step", u.membrane_stiffness_per_step, "Gs dt / (mu0 dx)");
+    row("area stiffness / step", u.area_stiffness_per_step, s.law == "skalak" ? "K dt/(mu0 dx), K = Gs (1 + 2C)"
+                                                                               : "K dt/(mu0 dx), K = 3 Gs");
+    row("mesh spacing h [dx]", u.mesh_spacing, "mean edge length of the membrane mesh");
+    char note[96];
+    std::snprintf(note, sizeof note, "K dt/(mu0 h); %s %.1f, the largest measured stable",
+                  u.membrane_stability_number <= kStableMembraneNumber ? "ok, <=" : "ABOVE", kStableMembraneNumber);
+    row("membrane stability number", u.membrane_stability_number, note);
     if (s.count > 1 || s.phi > 0) {
       const membrane::TriMesh ref = cells::reference_shape(s);
       const double V = cells::reference_volume(ref);

@@ -32,6 +32,10 @@ struct LatticeUnits {
   double Gs;               // surface shear modulus, lattice units (cells only)
   double kb_star;          // kb / (Gs a0^2)
   double membrane_stiffness_per_step;  // Gs dt / (mu0 dx) = Gs / nu0
+  // Stiffness of the explicit membrane coupling (docs/stability.md), cells only:
+  double area_stiffness_per_step;  // S_K = K dt / (mu0 dx), K = Gs (1 + 2C) (Skalak) or 3 Gs (NH)
+  double mesh_spacing;             // h: mean edge length of the membrane mesh [dx]
+  double membrane_stability_number;  // Sigma = K dt / (mu0 h) = S_K dx / h
   std::vector<std::string> warnings;
 };
 
@@ -45,5 +49,10 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u);
 inline constexpr double kMaxWallMach = 0.2;   // BGK compressibility error grows as Ma^2; refuse above
 inline constexpr double kWarnWallMach = 0.1;
 inline constexpr double kMinTau = 0.505;      // BGK near tau = 1/2 is marginally stable (Krüger 2017, 4.3)
+// The largest Sigma measured stable (46.22, rounded up) and the smallest measured unstable (69.3): a single
+// capsule at a0 = 8, RK4 (docs/stability.md, data/validation/stability_limit.csv). Above the
+// first the run header warns; nothing is refused, since the limit is empirical.
+inline constexpr double kStableMembraneNumber = 46.3;
+inline constexpr double kUnstableMembraneNumber = 69.3;
 
 }  // namespace rbc

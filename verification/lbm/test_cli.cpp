@@ -87,3 +87,24 @@ TEST(Cli, CellRunWritesTheObservableColumns) {
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
   fs::remove_all(dir);
 }
+
+// A run that diverges stops with exit 1 and a message that names the instability, the time and
+// the remedy; the rows so far stay in timeseries.csv and no summary.json is written. The case:
+// a neo-Hookean capsule at Ca0 = 1e-4, membrane stability number 207, far above the 69 at which
+// runs diverged (docs/stability.md); it blows up within about 30 steps.
+TEST(Cli, DivergingRunStopsWithAnInstabilityMessage) {
+  const fs::path dir = fs::temp_directory_path() / "rbcrheo_cli_diverge";
+  fs::remove_all(dir);
+  std::string out;
+  EXPECT_EQ(run(std::string("run ") + RBC_SOURCE_DIR + "/data/scenes/capsule_shear.toml --set domain.a0_nodes=4 "
+                    "--set cells.mesh_level=2 --set cells.Ca0=0.0001 --set shear.t_end=1 --quiet --out " +
+                    dir.string(),
+                &out),
+            1)
+      << out;
+  EXPECT_NE(out.find("numerical instability at t = "), std::string::npos) << out;
+  EXPECT_NE(out.find("membrane stability number"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  fs::remove_all(dir);
+}

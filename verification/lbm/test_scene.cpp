@@ -130,3 +130,32 @@ TEST(Scene, ShippedScenesAreValid) {
     EXPECT_NO_THROW(derive_units(scene::load_scene(path))) << path;
   }
 }
+
+// The membrane stability number (docs/stability.md): S_K = K / nu0 with the small-strain area
+// modulus K = Gs (1 + 2C) for Skalak and 3 Gs for neo-Hookean, Sigma = S_K / h (h the mean mesh
+// edge in dx), and a warning exactly when Sigma exceeds the largest value measured stable.
+TEST(Units, MembraneStabilityNumberAndWarning) {
+  auto units = [](const std::string& law, double Ca0) {
+    return derive_units(scene::load_scene_text(
+        "[domain]\na0_nodes = 8\n[fluid]\nRe = 0.2\ntau0 = 1.0\n[shear]\nmode = \"steady\"\nt_end = 1.0\n"
+        "[cells]\ncount = 1\nshape = \"sphere\"\nmesh_level = 4\nkb = 0.0\nlambda = 1.0\nC = 100.0\nlaw = \"" +
+            law + "\"\nCa0 = " + std::to_string(Ca0) + "\n",
+        "t"));
+  };
+  auto warned = [](const LatticeUnits& u) {
+    for (const auto& w : u.warnings)
+      if (w.find("membrane stability number") != std::string::npos) return true;
+    return false;
+  };
+  const LatticeUnits a = units("skalak", 0.03), b = units("skalak", 0.02), c = units("neo-hookean", 0.0005);
+  EXPECT_DOUBLE_EQ(a.area_stiffness_per_step, a.Gs * 201 / a.nu0);
+  EXPECT_DOUBLE_EQ(c.area_stiffness_per_step, c.Gs * 3 / c.nu0);
+  // Level-4 icosphere edges: 0.0755 a0 on average (0.604 dx at a0 = 8), within 1% by geometry
+  // (20 * 4^4 flat triangles on the unit sphere: edge ~ sqrt(4 pi / 5120 * 4 / sqrt 3)).
+  EXPECT_NEAR(a.mesh_spacing, 8 * std::sqrt(4 * M_PI / 5120 * 4 / std::sqrt(3.0)), 0.01 * a.mesh_spacing);
+  EXPECT_DOUBLE_EQ(a.membrane_stability_number, a.area_stiffness_per_step / a.mesh_spacing);
+  EXPECT_EQ(warned(a), a.membrane_stability_number > kStableMembraneNumber);
+  EXPECT_FALSE(warned(a));  // Sigma = 46.2: the measured stable case
+  EXPECT_TRUE(warned(b));   // Sigma = 69.3: the measured unstable case
+  EXPECT_FALSE(warned(c));
+}
