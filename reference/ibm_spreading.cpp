@@ -37,12 +37,14 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
 #pragma omp parallel for schedule(static)
   for (long m = 0; m < M; ++m) {
     const ibm::MarkerStencil st = ibm::marker_stencil(X[m]);
-    for (int k = 0; k < K; ++k) {
-      const ibm::StencilNode e = ibm::stencil_node(st, g_, k);
-      const std::size_t slot = static_cast<std::size_t>(K) * m + k;
-      c_[slot] = {e.node, slot};
-      D_[slot] = e.D;
-    }
+    const ibm::StencilRows rw = ibm::stencil_rows(st, g_);  // = stencil_node, entry by entry
+    std::size_t slot = static_cast<std::size_t>(K) * m;
+    for (int kz = 0; kz < 4; ++kz)
+      for (int ky = 0; ky < 4; ++ky)
+        for (int kx = 0; kx < 4; ++kx, ++slot) {
+          c_[slot] = {g_.index(rw.x[kx], rw.y[ky], rw.z[kz]), slot};
+          D_[slot] = (st.x.w[kx] * st.y.w[ky]) * st.z.w[kz];
+        }
   }
 
   // 2. Group the slots by node, keeping ascending slot order within each node: the touched

@@ -18,24 +18,16 @@ RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double w
                                         double wall_bottom, Vec3 X) {
   const std::size_t N = g.nodes();
   const MarkerStencil st = marker_stencil(X);
-  // The rows of each axis once (stencil_node's wrap, mirror and ghost side), then the 64
-  // entries in ascending k = kx + 4 (ky + 4 kz) with stencil_node's D = (wx wy) wz.
-  int ix[4], iy[4], iz[4], side[4];
-  for (int j = 0; j < 4; ++j) {
-    ix[j] = wrap_periodic(st.x.first + j, g.nx);
-    iy[j] = mirror_row(st.y.first + j, g.ny);
-    side[j] = ghost_side(st.y.first + j, g.ny);
-    iz[j] = wrap_periodic(st.z.first + j, g.nz);
-  }
+  const StencilRows r = stencil_rows(st, g);  // entries in ascending k, as stencil_node
   Vec3 v{0, 0, 0};
   for (int kz = 0; kz < 4; ++kz)
     for (int ky = 0; ky < 4; ++ky) {
       for (int kx = 0; kx < 4; ++kx) {
-        const std::size_t n = g.index(ix[kx], iy[ky], iz[kz]);
+        const std::size_t n = g.index(r.x[kx], r.y[ky], r.z[kz]);
         const double D = (st.x.w[kx] * st.y.w[ky]) * st.z.w[kz];
         double ux = u[n], uy = u[N + n], uz = u[2 * N + n];
-        if (side[ky] != 0) {  // ghost: 2 u_wall - u(mirror)
-          const double uw = side[ky] > 0 ? wall_top : wall_bottom;
+        if (r.side[ky] != 0) {  // ghost: 2 u_wall - u(mirror)
+          const double uw = r.side[ky] > 0 ? wall_top : wall_bottom;
           ux = -ux;
           uy = -uy;
           uz = 2.0 * uw - uz;

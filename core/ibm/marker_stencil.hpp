@@ -54,6 +54,24 @@ struct StencilNode {
   int side;  // ghost_side of the stencil row (0: an ordinary fluid node)
 };
 
+// The stencil's rows along each axis once (the wrap, mirror and ghost side of stencil_node), for
+// loops over all 64 entries: entry k = kx + 4 (ky + 4 kz) is node g.index(x[kx], y[ky], z[kz])
+// with D = (st.x.w[kx] st.y.w[ky]) st.z.w[kz], exactly stencil_node(st, g, k).
+struct StencilRows {
+  int x[4], y[4], z[4], side[4];  // side: ghost_side of row y
+};
+
+RBC_HD_INLINE StencilRows stencil_rows(const MarkerStencil& st, const Grid& g) {
+  StencilRows r;
+  for (int j = 0; j < 4; ++j) {
+    r.x[j] = wrap_periodic(st.x.first + j, g.nx);
+    r.y[j] = mirror_row(st.y.first + j, g.ny);
+    r.side[j] = ghost_side(st.y.first + j, g.ny);
+    r.z[j] = wrap_periodic(st.z.first + j, g.nz);
+  }
+  return r;
+}
+
 RBC_HD_INLINE StencilNode stencil_node(const MarkerStencil& st, const Grid& g, int k) {
   const int kx = k & 3, ky = (k >> 2) & 3, kz = k >> 4;
   const int y = st.y.first + ky;

@@ -256,3 +256,26 @@ TEST(IbmThreads, BitwiseOneVsTwoThreads) {
     ASSERT_EQ(Xn[0][m].z, Xn[1][m].z);
   }
 }
+
+// ibm::stencil_rows (the rows of each axis once, used by interpolation and the reference
+// spreading loops) gives every entry's node, weight and ghost side exactly as stencil_node,
+// including rows beyond both walls and markers several periods across the seams.
+TEST(IbmSpreading, StencilRowsEqualStencilNodeEntryByEntry) {
+  const Grid g{9, 7, 6};
+  int checked = 0;
+  for (double X : {-20.3, 0.2, 4.71, 8.99})
+    for (double Y : {-0.9, 0.0, 0.45, 3.3, 6.5, 7.0, 7.8})
+      for (double Z : {-13.1, 0.5, 5.97, 17.2}) {
+        const ibm::MarkerStencil st = ibm::marker_stencil(Vec3{X, Y, Z});
+        const ibm::StencilRows r = ibm::stencil_rows(st, g);
+        for (int k = 0; k < ibm::kStencilNodes; ++k) {
+          const int kx = k & 3, ky = (k >> 2) & 3, kz = k >> 4;
+          const ibm::StencilNode e = ibm::stencil_node(st, g, k);
+          ASSERT_EQ(g.index(r.x[kx], r.y[ky], r.z[kz]), e.node) << X << " " << Y << " " << Z << " k " << k;
+          ASSERT_EQ((st.x.w[kx] * st.y.w[ky]) * st.z.w[kz], e.D);
+          ASSERT_EQ(r.side[ky], e.side);
+          ++checked;
+        }
+      }
+  EXPECT_EQ(checked, 112 * 64);
+}
