@@ -68,7 +68,8 @@ def window_mean(rows, key, t0, t1):
     return sum(v) / len(v) if v else float("nan")
 
 
-def run_case(exe, tag, sets, backend="reference", runs=None):
+def case_command(exe, tag, sets, runs, backend="reference"):
+    """The rbcrheo command line of one case (one thread) and its run directory."""
     scene = os.path.join(ROOT, "data/scenes/capsule_shear.toml")
     overrides = []
     for s in sets:
@@ -76,8 +77,12 @@ def run_case(exe, tag, sets, backend="reference", runs=None):
             scene = os.path.join(ROOT, s.split("=", 1)[1])
         else:
             overrides += ["--set", s]
-    out = os.path.join(runs or os.path.join(ROOT, "runs/sweep"), tag)
-    cmd = [exe, "run", scene, *overrides, "--threads", "1", "--backend", backend, "--quiet", "--out", out]
+    out = os.path.join(runs, tag)
+    return [exe, "run", scene, *overrides, "--threads", "1", "--backend", backend, "--quiet", "--out", out], out
+
+
+def run_case(exe, tag, sets, backend="reference", runs=None):
+    cmd, out = case_command(exe, tag, sets, runs or os.path.join(ROOT, "runs/sweep"), backend)
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{tag}: exit {p.returncode}: {p.stderr.strip()}")

@@ -22,7 +22,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsule_sweep import ROOT, parse_cases  # noqa: E402
+from capsule_sweep import ROOT, case_command, parse_cases  # noqa: E402
 
 FIELDS = ["tag", "overrides", "status", "exit", "t_reached", "D_max", "D_last", "a_max_max", "wall_seconds",
           "message"]
@@ -33,15 +33,7 @@ def finite(rows, key):
 
 
 def run_case(exe, tag, sets, runs):
-    scene = os.path.join(ROOT, "data/scenes/capsule_shear.toml")
-    overrides = []
-    for s in sets:
-        if s.startswith("scene="):
-            scene = os.path.join(ROOT, s.split("=", 1)[1])
-        else:
-            overrides += ["--set", s]
-    out = os.path.join(runs or os.path.join(ROOT, "runs/stability"), tag)
-    cmd = [exe, "run", scene, *overrides, "--threads", "1", "--quiet", "--out", out]
+    cmd, out = case_command(exe, tag, sets, runs or os.path.join(ROOT, "runs/stability"))
     t0 = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.time() - t0
