@@ -111,14 +111,20 @@ def run_case(exe, tag, sets, backend="reference", runs=None):
     }
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def case_list_arguments(doc, default_runs):
+    """The arguments every case-list runner takes: CASES OUT.csv --jobs --exe --runs."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cases")
     ap.add_argument("out")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/release/apps/rbcrheo"))
+    ap.add_argument("--runs", default=None, help=f"run directories go under DIR (default {default_runs})")
+    return ap
+
+
+def main():
+    ap = case_list_arguments(__doc__, "runs/sweep")
     ap.add_argument("--backend", default="reference", choices=["reference", "gpu"])
-    ap.add_argument("--runs", default=None, help="run directories go under DIR (default runs/sweep)")
     a = ap.parse_args()
     cases = parse_cases(a.cases)
     results = {}

@@ -12,7 +12,6 @@ data/scenes/capsule_shear.toml, or `scene=PATH`). Each case runs on one thread. 
 Recorded per case: the strain reached, the largest and the last Taylor D and a_max/a0, and the
 wall time.
 """
-import argparse
 import concurrent.futures as cf
 import csv
 import math
@@ -22,7 +21,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsule_sweep import ROOT, case_command, parse_cases  # noqa: E402
+from capsule_sweep import ROOT, case_command, case_list_arguments, parse_cases  # noqa: E402
 
 FIELDS = ["tag", "overrides", "status", "exit", "t_reached", "D_max", "D_last", "a_max_max", "wall_seconds",
           "message"]
@@ -65,13 +64,7 @@ def run_case(exe, tag, sets, runs):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("cases")
-    ap.add_argument("out")
-    ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build/release/apps/rbcrheo"))
-    ap.add_argument("--runs", default=None, help="run directories go under DIR (default runs/stability)")
-    a = ap.parse_args()
+    a = case_list_arguments(__doc__, "runs/stability").parse_args()
     cases = parse_cases(a.cases)
     results = {}
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
