@@ -43,7 +43,7 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
       for (int ky = 0; ky < 4; ++ky)
         for (int kx = 0; kx < 4; ++kx, ++slot) {
           c_[slot] = {g_.index(rw.x[kx], rw.y[ky], rw.z[kz]), slot};
-          D_[slot] = (st.x.w[kx] * st.y.w[ky]) * st.z.w[kz];
+          D_[slot] = ibm::stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
         }
   }
 

@@ -11,17 +11,20 @@
 
 namespace rbc::ibm {
 
+// One contribution D F_m added to a node's force (eq. delta_f).
+RBC_HD_INLINE void add_contribution(double D, Vec3 Fm, double& fx, double& fy, double& fz) {
+  fx += D * Fm.x;
+  fy += D * Fm.y;
+  fz += D * Fm.z;
+}
+
 template <class Slot>
 RBC_HD_INLINE Vec3 gather_node_force(const Slot* slots, std::size_t begin, std::size_t end, const double* D,
                                      const Vec3* F) {
   double fx = 0, fy = 0, fz = 0;
   for (std::size_t j = begin; j < end; ++j) {
     const Slot s = slots[j];
-    const double Dj = D[s];
-    const Vec3 Fm = F[s / kStencilNodes];
-    fx += Dj * Fm.x;
-    fy += Dj * Fm.y;
-    fz += Dj * Fm.z;
+    add_contribution(D[s], F[s / kStencilNodes], fx, fy, fz);
   }
   return {fx, fy, fz};
 }

@@ -24,7 +24,7 @@ RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double w
     for (int ky = 0; ky < 4; ++ky) {
       for (int kx = 0; kx < 4; ++kx) {
         const std::size_t n = g.index(r.x[kx], r.y[ky], r.z[kz]);
-        const double D = (st.x.w[kx] * st.y.w[ky]) * st.z.w[kz];
+        const double D = stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
         double ux = u[n], uy = u[N + n], uz = u[2 * N + n];
         if (r.side[ky] != 0) {  // ghost: 2 u_wall - u(mirror)
           const double uw = r.side[ky] > 0 ? wall_top : wall_bottom;

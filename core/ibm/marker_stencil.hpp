@@ -39,6 +39,9 @@ RBC_HD_INLINE int mirror_row(int y, int ny) {
   return m;
 }
 
+// Weight of stencil entry (kx, ky, kz): D = (phi_x phi_y) phi_z, in this association everywhere.
+RBC_HD_INLINE double stencil_weight(double wx, double wy, double wz) { return (wx * wy) * wz; }
+
 struct MarkerStencil {
   Stencil1D x, y, z;
 };
@@ -78,7 +81,7 @@ RBC_HD_INLINE StencilNode stencil_node(const MarkerStencil& st, const Grid& g, i
   StencilNode e;
   e.node = g.index(wrap_periodic(st.x.first + kx, g.nx), mirror_row(y, g.ny),
                    wrap_periodic(st.z.first + kz, g.nz));
-  e.D = (st.x.w[kx] * st.y.w[ky]) * st.z.w[kz];
+  e.D = stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
   e.side = ghost_side(y, g.ny);
   return e;
 }

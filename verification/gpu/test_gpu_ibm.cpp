@@ -275,10 +275,10 @@ TEST(GpuIbm, ClearTouchedOverMovingMarkersEqualsFreshSpread) {
   }
 }
 
-// The tiled gather (experimental, gpu/gpu_tiled_spreading.hpp) against the reference, on the
-// same grids and placements, plus 5,000 markers in the small grids (more candidates per tile
-// than fit shared memory: the per-thread merge path), then over moving markers on one device
-// field (the clear of the previous call's tiles).
+// The tiled gather (gpu/gpu_tiled_spreading.hpp) against the reference, on the same grids and
+// placements, plus 5,000 markers in the small grids (far more than kPassSlots entries per node:
+// many summation passes), then over moving markers on one device field (the zeroing of the
+// previous call's tiles, and M = 0).
 TEST(GpuIbm, TiledSpreadingEqualsReference) {
   RBC_REQUIRE_GPU();
   Worst w;

@@ -205,7 +205,7 @@ TEST(GpuMembrane, MembraneForcesEveryStageSelection) {
 
 TEST(GpuMembrane, PenaltyOnlyAddsToElastic) {
   // Without bending no transcendental function runs: elastic + a stiff penalty must agree, and
-  // with kb = kV = 0 membrane_forces must be elastic_forces bit for bit.
+  // with kb = kV = 0 membrane_forces must be elastic_forces (bit for bit in the verification build).
   RBC_REQUIRE_GPU();
   Worst worst;
   const TriMesh mesh = membrane::make_rbc_mesh(2);
@@ -221,7 +221,15 @@ TEST(GpuMembrane, PenaltyOnlyAddsToElastic) {
     std::vector<Vec3> fe, fm, fp, fr;
     plain.elastic_forces(x, fe);
     plain.membrane_forces(x, fm);
-    EXPECT_EQ(test::compare(flat(fe), flat(fm)).max_ulp, 0u) << "kb = kV = 0: membrane_forces != elastic_forces";
+    // The fused node pass and the elastic kernel are different code: the same operations in
+    // the same order (0 ULP in the verification build), but the fast build may contract them
+    // differently (FMA), so there the bound is kFastRelTol.
+    const test::Deviation d = test::compare(flat(fe), flat(fm));
+    if (kExact)
+      EXPECT_EQ(d.max_ulp, 0u) << "kb = kV = 0: membrane_forces != elastic_forces";
+    else
+      EXPECT_LE(d.max_rel, kFastRelTol) << "kb = kV = 0: membrane_forces vs elastic_forces (max " << d.max_ulp
+                                        << " ULP)";
     penal.membrane_forces(x, fp);
     ref.membrane_forces(x, fr);
     expect_agree(flat(fp), flat(fr), "Evans-Fung L2, elastic + penalty kV=20, " + std::to_string(nc) + " cell(s)",
