@@ -125,9 +125,10 @@ int main(int argc, char** argv) {
   const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   // One spreading variant: the coupled step timed as a whole, then with events per stage.
   enum class Spreading { gather, atomic, tiled };
-  auto measure = [&](Spreading v) {
+  auto measure = [&](Spreading v, bool boxed = true) {
     cells.set_atomic_spreading(v == Spreading::atomic);
-    cells.set_tiled_spreading(v == Spreading::tiled);  // experimental (test_gpu_ibm checks its bits)
+    cells.set_tiled_spreading(v == Spreading::tiled);
+    cells.set_boxed_advance(boxed);
     const double ms = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); }, kSteps, kWarm, kRepeats);
     cells.set_stage_timing(true);
     for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
@@ -142,7 +143,9 @@ int main(int argc, char** argv) {
   const double K = static_cast<double>(st.steps);
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
   const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
+  const auto [ms_coupled_global, sg] = measure(Spreading::tiled, /*boxed=*/false);
   cells.set_tiled_spreading(false);
+  cells.set_boxed_advance(true);
   const auto t_obs = std::chrono::steady_clock::now();
   const run::CellObservables obs = cells.observe(*fluid, c.walls);
   const double ms_obs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_obs).count();
@@ -152,6 +155,10 @@ int main(int argc, char** argv) {
   while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
   const double passes = std::ceil(bits / 8.0);
   const double B_spread = 1024 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
+  // Tiled gather, per marker: X 24, stencil 112 written + read, keys and values 4 x 4 (+ radix
+  // passes over 8 B), F 24, its bin's bounds 8; per lattice node (N / M per marker): the bins'
+  // begin/end cleared (8 B) and the force written (24 B; at this phi nearly every tile is active).
+  const double B_tiled = 24 + 2 * 112 + 16 + 8 * 2 * passes + 24 + 8 + 32.0 * N / M;
   const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
   const double B_membrane = 3 * ne * (124 + 4) + 4 * nd * (128 + 4) + static_cast<double>(M) * 40;
   const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M, per_node_lbm = (mem0 - mem_lbm) / N;
@@ -173,9 +180,12 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f   (experimental; spreading %.4f ms)\n",
-              "coupled step, tiled gather", ms_coupled_tiled, ms_coupled_tiled / ms_fluid, stl.spreading / K);
-  std::printf("breakdown per step (stage events, %lld steps; gather | atomic):\n", st.steps);
+  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled gather", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f   (node update %.4f ms, boxed %.4f ms)\n",
+              "  same, node update global reads", ms_coupled_global, ms_coupled_global / ms_fluid,
+              sg.node_update / K, stl.node_update / K);
+  std::printf("breakdown per step (stage events, %lld steps; sorted gather | atomic; node update boxed):\n",
+              st.steps);
   auto line = [&](const char* name, double a, double b, double items, const char* unit, double bytes) {
     std::printf("  %-22s %9.4f | %9.4f ms   %8.3g %s/s   model %6.0f B/item -> %7.1f GB/s\n", name, a / K, b / K,
                 items / (a / K * 1e-3), unit, bytes, bytes * items / (a / K * 1e-3) * 1e-9);
@@ -184,6 +194,8 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %9.4f | %9.4f ms   %8.3g markers/s   model %4.0f | %4.0f B/marker -> %7.1f | %7.1f GB/s\n",
               "spreading", st.spreading / K, sa.spreading / K, M / (st.spreading / K * 1e-3), B_spread, B_atomic,
               B_spread * M / (st.spreading / K * 1e-3) * 1e-9, B_atomic * M / (sa.spreading / K * 1e-3) * 1e-9);
+  std::printf("  %-22s %9.4f ms (tiled gather)  %8.3g markers/s   model %4.0f B/marker -> %7.1f GB/s\n", "spreading",
+              stl.spreading / K, M / (stl.spreading / K * 1e-3), B_tiled, B_tiled * M / (stl.spreading / K * 1e-3) * 1e-9);
   line("node update", st.node_update, sa.node_update, M, "markers", B_update);
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", st.volume / K, sa.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",

@@ -50,9 +50,12 @@ class DeviceCellSystem final : public run::CellStages {
   // Spreading with atomicAdd instead of the sorted gather (fast path, not bitwise: the order of
   // the additions at a node follows the thread schedule). Off by default.
   void set_atomic_spreading(bool on);
-  // EXPERIMENTAL (not yet run on a GPU): the tiled gather of gpu/gpu_tiled_spreading.hpp, the
-  // reference's sum without sorting the 64 contributions per marker. Off by default.
+  // The tiled gather of gpu/gpu_tiled_spreading.hpp: the reference's sum (bitwise) without
+  // sorting the 64 contributions per marker. Off by default (the sorted gather).
   void set_tiled_spreading(bool on);
+  // Node update with each block's velocity box in shared memory (GpuImmersedBoundary::advance;
+  // bitwise the same). On by default.
+  void set_boxed_advance(bool on);
   void set_stage_timing(bool on);  // CUDA events around each stage
   CellStageTimes stage_times() const;  // synchronises
 

@@ -103,8 +103,13 @@ void GpuImmersedBoundary::interpolate(const double* d_u, WallSpeeds walls, const
 void GpuImmersedBoundary::advance(const double* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
                                   Vec3* d_X, int M) {
   if (M <= 0) return;
-  const ibm::LatticeVelocity vel{d_u, g_, walls.top, walls.bottom};
-  k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
+  if (boxed_) {
+    k::advance_boxed<<<blocks(M, k::kBoxMarkers), k::kBoxMarkers>>>(d_u, g_, walls.top, walls.bottom, integrator,
+                                                                     dt, d_X, M);
+  } else {
+    const ibm::LatticeVelocity vel{d_u, g_, walls.top, walls.bottom};
+    k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
+  }
   RBC_CUDA_CHECK_LAUNCH();
 }
 

@@ -184,12 +184,33 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
   RBC_REQUIRE_GPU();
   Worst w;
   double fast_dev = 0;
+  // Random placements (boxes of the whole small grids, or too large: the global path) and a
+  // cluster of 1001 markers within 2.5 spacings on a larger grid (boxes used, RK4 stages and
+  // the 20 moving steps leaving them), each with the shared-memory box on and off.
+  struct Case {
+    Grid g;
+    int M;
+    bool clustered;
+  };
+  std::vector<Case> cases;
   for (const Grid& g : kGrids)
-    for (int M : kCounts)
+    for (int M : kCounts) cases.push_back({g, M, false});
+  cases.push_back({Grid{40, 24, 36}, 1001, true});
+  for (const Case& c : cases)
+    for (bool boxed : {true, false})
       for (NodeIntegrator integ : {NodeIntegrator::euler, NodeIntegrator::rk4}) {
-        const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M);
+        const Grid& g = c.g;
+        const int M = c.M;
+        const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M) +
+                                 (c.clustered ? ", clustered" : "") + (boxed ? ", boxed" : ", global reads");
         gpu::GpuImmersedBoundary ib(g);
-        const auto X0 = markers(g, M, 31u + M);
+        ib.set_boxed_advance(boxed);
+        auto X0 = markers(g, M, 31u + M);
+        if (c.clustered)
+          for (std::size_t m = 0; m < X0.size(); ++m)  // a ball of radius 2.5 around (20, 12, 18)
+            X0[m] = Vec3{20.0, 12.0, 18.0} + 2.5 * std::cbrt((m + 0.5) / M) *
+                                                 Vec3{std::sin(0.7 * m) * std::cos(1.3 * m),
+                                                      std::sin(0.7 * m) * std::sin(1.3 * m), std::cos(0.7 * m)};
         {
           const auto u = random_field(g, 0.1, 7u + g.nz);
           std::vector<Vec3> Xr = X0, Xg = X0;
