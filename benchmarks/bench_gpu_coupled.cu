@@ -12,9 +12,11 @@
 //     incidence: element 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 = 124 B (3 per
 //     element), edge 4 positions 96 + stencil 16 + cos/sin theta0 16 = 128 B (4 per edge), CSR
 //     entry 4 B; per node CSR offsets 16 B and the force 24 B written. DRAM minimum: 48 B per node.
-//   spreading (sorted gather), per marker: 64 contributions written (key 4, slot 4, D 8) 1024 B,
-//     radix sort of 64 (key, value) pairs (8 B) over ceil(bits/8) passes, read + write,
-//     the gather reading 64 (slot 4, D 8) 768 B; field writes counted per touched node (24 B)
+//   spreading (sorted gather), per marker: 64 keys written 256 B (the slot values are a
+//     persistent identity), the stencil written and read 2 x 120 B (+ X 24), radix sort of 64
+//     (key, value) pairs (8 B) over ceil(bits/8) passes, read + write, the gather reading 64
+//     sorted slots 256 B (weights recomputed from the stencil); field writes per touched node
+//     (24 B) not counted
 //   spreading (atomic), per marker: 64 x 3 read-modify-writes of 8 B = 1536 B
 //   node update, per marker and stage: 64 x 3 velocity reads 1536 B (RK4: 4 stages)
 #include <cuda_runtime.h>
@@ -125,10 +127,9 @@ int main(int argc, char** argv) {
   const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   // One spreading variant: the coupled step timed as a whole, then with events per stage.
   enum class Spreading { gather, atomic, tiled };
-  auto measure = [&](Spreading v, bool boxed = true) {
+  auto measure = [&](Spreading v) {
     cells.set_atomic_spreading(v == Spreading::atomic);
     cells.set_tiled_spreading(v == Spreading::tiled);
-    cells.set_boxed_advance(boxed);
     const double ms = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); }, kSteps, kWarm, kRepeats);
     cells.set_stage_timing(true);
     for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
@@ -143,9 +144,7 @@ int main(int argc, char** argv) {
   const double K = static_cast<double>(st.steps);
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
   const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
-  const auto [ms_coupled_global, sg] = measure(Spreading::tiled, /*boxed=*/false);
   cells.set_tiled_spreading(false);
-  cells.set_boxed_advance(true);
   const auto t_obs = std::chrono::steady_clock::now();
   const run::CellObservables obs = cells.observe(*fluid, c.walls);
   const double ms_obs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_obs).count();
@@ -154,7 +153,7 @@ int main(int argc, char** argv) {
   int bits = 1;
   while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
   const double passes = std::ceil(bits / 8.0);
-  const double B_spread = 1024 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
+  const double B_spread = 256 + 24 + 2 * 120 + 64 * 8 * 2 * passes + 256, B_atomic = 1536, B_update = 4 * 1536;
   // Tiled gather, per marker: X 24, stencil 112 written + read, keys and values 4 x 4 (+ radix
   // passes over 8 B), F 24, its bin's bounds 8; per lattice node (N / M per marker): the bins'
   // begin/end cleared (8 B) and the force written (24 B; at this phi nearly every tile is active).
@@ -181,10 +180,7 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled gather", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f   (node update %.4f ms, boxed %.4f ms)\n",
-              "  same, node update global reads", ms_coupled_global, ms_coupled_global / ms_fluid,
-              sg.node_update / K, stl.node_update / K);
-  std::printf("breakdown per step (stage events, %lld steps; sorted gather | atomic; node update boxed):\n",
+  std::printf("breakdown per step (stage events, %lld steps; sorted gather | atomic):\n",
               st.steps);
   auto line = [&](const char* name, double a, double b, double items, const char* unit, double bytes) {
     std::printf("  %-22s %9.4f | %9.4f ms   %8.3g %s/s   model %6.0f B/item -> %7.1f GB/s\n", name, a / K, b / K,

@@ -259,8 +259,6 @@ void DeviceCellSystem::set_atomic_spreading(bool on) {
   d_->atomic = on;
 }
 
-void DeviceCellSystem::set_boxed_advance(bool on) { d_->ibm.set_boxed_advance(on); }
-
 void DeviceCellSystem::set_tiled_spreading(bool on) {
   d_->clear_all |= on != static_cast<bool>(d_->tiled);
   if (on && !d_->tiled) d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);

@@ -51,11 +51,9 @@ class DeviceCellSystem final : public run::CellStages {
   // the additions at a node follows the thread schedule). Off by default.
   void set_atomic_spreading(bool on);
   // The tiled gather of gpu/gpu_tiled_spreading.hpp: the reference's sum (bitwise) without
-  // sorting the 64 contributions per marker. Off by default (the sorted gather).
+  // sorting the 64 contributions per marker. Off by default: measured slower than the sorted
+  // gather (docs/gpu.md).
   void set_tiled_spreading(bool on);
-  // Node update with each block's velocity box in shared memory (GpuImmersedBoundary::advance;
-  // bitwise the same). On by default.
-  void set_boxed_advance(bool on);
   void set_stage_timing(bool on);  // CUDA events around each stage
   CellStageTimes stage_times() const;  // synchronises
 

@@ -55,7 +55,8 @@ struct GpuImmersedBoundary::Impl {
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
-  DeviceBuffer<double> D;
+  DeviceBuffer<ibm::MarkerStencil> stencil;  // per marker: the weights of its 64 slots
+  int identity_n = 0;                        // s.slot holds 0 .. identity_n - 1
   DeviceBuffer<int> T;  // number of touched nodes of the last gather
   DeviceBuffer<unsigned char> temp;
   bool touched_valid = false;
@@ -103,13 +104,8 @@ void GpuImmersedBoundary::interpolate(const double* d_u, WallSpeeds walls, const
 void GpuImmersedBoundary::advance(const double* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
                                   Vec3* d_X, int M) {
   if (M <= 0) return;
-  if (boxed_) {
-    k::advance_boxed<<<blocks(M, k::kBoxMarkers), k::kBoxMarkers>>>(d_u, g_, walls.top, walls.bottom, integrator,
-                                                                     dt, d_X, M);
-  } else {
-    const ibm::LatticeVelocity vel{d_u, g_, walls.top, walls.bottom};
-    k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
-  }
+  const ibm::LatticeVelocity vel{d_u, g_, walls.top, walls.bottom};
+  k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
 }
 
@@ -126,14 +122,21 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   }
   const int n = ibm::kStencilNodes * Mi;
   const std::size_t runs_max = std::min<std::size_t>(n, N);
-  for (DeviceBuffer<std::uint32_t>* b : {&s.key, &s.key_sorted, &s.slot, &s.slot_sorted}) reserve(*b, n);
-  reserve(s.D, n);
+  for (DeviceBuffer<std::uint32_t>* b : {&s.key, &s.key_sorted, &s.slot_sorted}) reserve(*b, n);
+  if (n > s.identity_n) {  // the slot identity, written once per size (SortPairs leaves it intact)
+    reserve(s.slot, n);
+    k::iota<<<blocks(n, k::kMarkerBlock), k::kMarkerBlock>>>(s.slot.data(), n);
+    RBC_CUDA_CHECK_LAUNCH();
+    s.identity_n = n;
+  }
+  reserve(s.stencil, Mi);
   reserve(s.node, runs_max);
   reserve(s.start, runs_max);
 
   // 1. contributions, slot order
-  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(
-      d_X, Mi, g_, k::WriteContribution{s.key.data(), s.slot.data(), s.D.data()});
+  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_, k::WriteContribution{s.key.data()});
+  RBC_CUDA_CHECK_LAUNCH();
+  k::write_stencils<<<blocks(Mi, k::kMarkerBlock), k::kMarkerBlock>>>(d_X, Mi, s.stencil.data());
   RBC_CUDA_CHECK_LAUNCH();
 
   // 2. stable sort by node on the bits a node index can use; then the runs. s.slot still holds
@@ -158,7 +161,7 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   // 3. gather, one thread per touched node (the launch covers min(64 M, N) >= T)
   const unsigned run_blocks = blocks(runs_max, k::kRunBlock);
   k::gather_runs<<<run_blocks, k::kRunBlock>>>(s.node.data(), s.start.data(), s.T.data(), n, s.slot_sorted.data(),
-                                              s.D.data(), d_F, N, d_field);
+                                              s.stencil.data(), d_F, N, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.record = Impl::Record::gather;
   s.record_blocks = run_blocks;

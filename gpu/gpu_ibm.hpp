@@ -58,10 +58,7 @@ class GpuImmersedBoundary {
   void spread_atomic(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear = Clear::touched);
 
   // d_X[m] <- Euler or RK4 update on the frozen field d_u (advance_position, same stages).
-  // Boxed (default): each block of 64 markers first copies the velocities of its stencils' box
-  // to shared memory; off: every entry read from global memory. Bitwise the same result.
   void advance(const double* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M);
-  void set_boxed_advance(bool on) { boxed_ = on; }
 
   // ---- host wrappers (tests; same semantics and checks as the reference functions) --------
   // = reference::interpolate_velocities (throws as check_markers_in_channel).
@@ -83,7 +80,6 @@ class GpuImmersedBoundary {
   void spread_host(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field, bool atomic);
   struct Impl;
   Grid g_;
-  bool boxed_ = true;
   std::unique_ptr<Impl> d_;
 };
 

@@ -184,9 +184,8 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
   RBC_REQUIRE_GPU();
   Worst w;
   double fast_dev = 0;
-  // Random placements (boxes of the whole small grids, or too large: the global path) and a
-  // cluster of 1001 markers within 2.5 spacings on a larger grid (boxes used, RK4 stages and
-  // the 20 moving steps leaving them), each with the shared-memory box on and off.
+  // Random placements, and a cluster of 1001 markers within 2.5 spacings on a larger grid
+  // (the stencils of a warp overlapping, as in a Morton-ordered membrane).
   struct Case {
     Grid g;
     int M;
@@ -197,49 +196,47 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
     for (int M : kCounts) cases.push_back({g, M, false});
   cases.push_back({Grid{40, 24, 36}, 1001, true});
   for (const Case& c : cases)
-    for (bool boxed : {true, false})
-      for (NodeIntegrator integ : {NodeIntegrator::euler, NodeIntegrator::rk4}) {
-        const Grid& g = c.g;
-        const int M = c.M;
-        const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M) +
-                                 (c.clustered ? ", clustered" : "") + (boxed ? ", boxed" : ", global reads");
-        gpu::GpuImmersedBoundary ib(g);
-        ib.set_boxed_advance(boxed);
-        auto X0 = markers(g, M, 31u + M);
-        if (c.clustered)
-          for (std::size_t m = 0; m < X0.size(); ++m)  // a ball of radius 2.5 around (20, 12, 18)
-            X0[m] = Vec3{20.0, 12.0, 18.0} + 2.5 * std::cbrt((m + 0.5) / M) *
-                                                 Vec3{std::sin(0.7 * m) * std::cos(1.3 * m),
-                                                      std::sin(0.7 * m) * std::sin(1.3 * m), std::cos(0.7 * m)};
-        {
-          const auto u = random_field(g, 0.1, 7u + g.nz);
-          std::vector<Vec3> Xr = X0, Xg = X0;
-          reference::advance_markers(u, g, kWalls, integ, 1.0, Xr);
-          ib.advance_markers(u, kWalls, integ, 1.0, Xg);
-          const auto d = test::compare(flat(Xg), flat(Xr));
-          w.add(d);
-          if (kExact) {
-            EXPECT_EQ(d.max_ulp, 0u) << what << " single step: " << d.differing << " values differ";
-          } else {
-            EXPECT_LE(position_deviation(Xg, Xr), kFastRelTol) << what;
-          }
-          fast_dev = std::max(fast_dev, position_deviation(Xg, Xr));
-        }
-        const auto u = random_field(g, 1.0, 8u + g.nx, /*planar=*/true);
+    for (NodeIntegrator integ : {NodeIntegrator::euler, NodeIntegrator::rk4}) {
+      const Grid& g = c.g;
+      const int M = c.M;
+      const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M) +
+                               (c.clustered ? ", clustered" : "");
+      gpu::GpuImmersedBoundary ib(g);
+      auto X0 = markers(g, M, 31u + M);
+      if (c.clustered)
+        for (std::size_t m = 0; m < X0.size(); ++m)  // a ball of radius 2.5 around (20, 12, 18)
+          X0[m] = Vec3{20.0, 12.0, 18.0} + 2.5 * std::cbrt((m + 0.5) / M) *
+                                               Vec3{std::sin(0.7 * m) * std::cos(1.3 * m),
+                                                    std::sin(0.7 * m) * std::sin(1.3 * m), std::cos(0.7 * m)};
+      {
+        const auto u = random_field(g, 0.1, 7u + g.nz);
         std::vector<Vec3> Xr = X0, Xg = X0;
-        for (int n = 0; n < 20; ++n) {
-          reference::advance_markers(u, g, kWalls, integ, 0.7, Xr);
-          ib.advance_markers(u, kWalls, integ, 0.7, Xg);
-          const auto d = test::compare(flat(Xg), flat(Xr));
-          w.add(d);
-          fast_dev = std::max(fast_dev, position_deviation(Xg, Xr));
-          if (kExact) {
-            ASSERT_EQ(d.max_ulp, 0u) << what << " step " << n << ": " << d.differing << " values differ";
-          } else {
-            ASSERT_LE(position_deviation(Xg, Xr), kFastRelTol) << what << " step " << n;
-          }
+        reference::advance_markers(u, g, kWalls, integ, 1.0, Xr);
+        ib.advance_markers(u, kWalls, integ, 1.0, Xg);
+        const auto d = test::compare(flat(Xg), flat(Xr));
+        w.add(d);
+        if (kExact) {
+          EXPECT_EQ(d.max_ulp, 0u) << what << " single step: " << d.differing << " values differ";
+        } else {
+          EXPECT_LE(position_deviation(Xg, Xr), kFastRelTol) << what;
+        }
+        fast_dev = std::max(fast_dev, position_deviation(Xg, Xr));
+      }
+      const auto u = random_field(g, 1.0, 8u + g.nx, /*planar=*/true);
+      std::vector<Vec3> Xr = X0, Xg = X0;
+      for (int n = 0; n < 20; ++n) {
+        reference::advance_markers(u, g, kWalls, integ, 0.7, Xr);
+        ib.advance_markers(u, kWalls, integ, 0.7, Xg);
+        const auto d = test::compare(flat(Xg), flat(Xr));
+        w.add(d);
+        fast_dev = std::max(fast_dev, position_deviation(Xg, Xr));
+        if (kExact) {
+          ASSERT_EQ(d.max_ulp, 0u) << what << " step " << n << ": " << d.differing << " values differ";
+        } else {
+          ASSERT_LE(position_deviation(Xg, Xr), kFastRelTol) << what << " step " << n;
         }
       }
+    }
   std::printf("  [%s] marker updates (euler, rk4; 1 + 20 steps): max %llu ULP, max |dX|/max(1,|X|) %.3e\n",
               gpu::build_policy().c_str(), static_cast<unsigned long long>(w.ulp), fast_dev);
 }
