@@ -12,11 +12,10 @@
 //     incidence: element 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 = 124 B (3 per
 //     element), edge 4 positions 96 + stencil 16 + cos/sin theta0 16 = 128 B (4 per edge), CSR
 //     entry 4 B; per node CSR offsets 16 B and the force 24 B written. DRAM minimum: 48 B per node.
-//   spreading (sorted gather), per marker: 64 keys written 256 B (the slot values are a
-//     persistent identity), the stencil written and read 2 x 120 B (+ X 24), radix sort of 64
-//     (key, value) pairs (8 B) over ceil(bits/8) passes, read + write, the gather reading 64
-//     sorted slots 256 B (weights recomputed from the stencil); field writes per touched node
-//     (24 B) not counted
+//   spreading (sorted gather), per marker: 64 contributions written (key 4, D 8) 768 B (the slot
+//     values are a persistent identity), radix sort of 64 (key, value) pairs (8 B) over
+//     ceil(bits/8) passes, read + write, the gather reading 64 (slot 4, D 8) 768 B; field writes
+//     per touched node (24 B) not counted
 //   spreading (atomic), per marker: 64 x 3 read-modify-writes of 8 B = 1536 B
 //   node update, per marker and stage: 64 x 3 velocity reads 1536 B (RK4: 4 stages)
 #include <cuda_runtime.h>
@@ -153,7 +152,7 @@ int main(int argc, char** argv) {
   int bits = 1;
   while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
   const double passes = std::ceil(bits / 8.0);
-  const double B_spread = 256 + 24 + 2 * 120 + 64 * 8 * 2 * passes + 256, B_atomic = 1536, B_update = 4 * 1536;
+  const double B_spread = 768 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
   // Tiled gather, per marker: X 24, stencil 112 written + read, keys and values 4 x 4 (+ radix
   // passes over 8 B), F 24, its bin's bounds 8; per lattice node (N / M per marker): the bins'
   // begin/end cleared (8 B) and the force written (24 B; at this phi nearly every tile is active).

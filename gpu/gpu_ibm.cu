@@ -55,8 +55,8 @@ struct GpuImmersedBoundary::Impl {
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
-  DeviceBuffer<ibm::MarkerStencil> stencil;  // per marker: the weights of its 64 slots
-  int identity_n = 0;                        // s.slot holds 0 .. identity_n - 1
+  DeviceBuffer<double> D;
+  int identity_n = 0;  // s.slot holds 0 .. identity_n - 1
   DeviceBuffer<int> T;  // number of touched nodes of the last gather
   DeviceBuffer<unsigned char> temp;
   bool touched_valid = false;
@@ -129,14 +129,13 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
     RBC_CUDA_CHECK_LAUNCH();
     s.identity_n = n;
   }
-  reserve(s.stencil, Mi);
+  reserve(s.D, n);
   reserve(s.node, runs_max);
   reserve(s.start, runs_max);
 
   // 1. contributions, slot order
-  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_, k::WriteContribution{s.key.data()});
-  RBC_CUDA_CHECK_LAUNCH();
-  k::write_stencils<<<blocks(Mi, k::kMarkerBlock), k::kMarkerBlock>>>(d_X, Mi, s.stencil.data());
+  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
+                                                                   k::WriteContribution{s.key.data(), s.D.data()});
   RBC_CUDA_CHECK_LAUNCH();
 
   // 2. stable sort by node on the bits a node index can use; then the runs. s.slot still holds
@@ -161,7 +160,7 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   // 3. gather, one thread per touched node (the launch covers min(64 M, N) >= T)
   const unsigned run_blocks = blocks(runs_max, k::kRunBlock);
   k::gather_runs<<<run_blocks, k::kRunBlock>>>(s.node.data(), s.start.data(), s.T.data(), n, s.slot_sorted.data(),
-                                              s.stencil.data(), d_F, N, d_field);
+                                              s.D.data(), d_F, N, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.record = Impl::Record::gather;
   s.record_blocks = run_blocks;

@@ -68,22 +68,17 @@ __global__ void __launch_bounds__(kSlotBlock) for_each_slot(const Vec3* __restri
   op(m, slot, ibm::stencil_node(st[local], g, k));
 }
 
-// Step 1 of the gather (reference ForceSpreader::spread, "1. Contributions"): key = node per
-// slot; the values (slots, ascending with the array position, which the stable sort keeps within
-// a node) are a persistent identity array, and the weights are recomputed from the stencils.
+// Step 1 of the gather (reference ForceSpreader::spread, "1. Contributions"): key = node and the
+// weight D per slot; the values (slots, ascending with the array position, which the stable sort
+// keeps within a node) are a persistent identity array (iota, written once per size).
 struct WriteContribution {
   std::uint32_t* key;
+  double* D;
   __device__ void operator()(int, std::uint32_t s, const ibm::StencilNode& e) const {
     key[s] = static_cast<std::uint32_t>(e.node);
+    D[s] = e.D;
   }
 };
-
-// Each marker's stencil (the weights the gather recomputes D from).
-__global__ void __launch_bounds__(kMarkerBlock)
-write_stencils(const Vec3* __restrict__ X, int M, ibm::MarkerStencil* __restrict__ st) {
-  const int m = blockIdx.x * blockDim.x + threadIdx.x;
-  if (m < M) st[m] = ibm::marker_stencil(X[m]);
-}
 
 __global__ void __launch_bounds__(kMarkerBlock) iota(std::uint32_t* __restrict__ a, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -120,19 +115,17 @@ struct ZeroStencilNode {
 
 // Step 3 of the gather: touched node r (= node[r]) owns the sorted contributions
 // [start[r], start[r + 1]) (the last run ends at n); it sums D F_m over them in that order
-// (ascending slot 64 m + k), from 0.0, fx, fy, fz separately, exactly the reference's loop
-// (D recomputed from the marker's stencil: the same values as the reference's per-slot array).
+// (ascending slot 64 m + k), from 0.0, fx, fy, fz separately, exactly the reference's loop.
 // *T (number of touched nodes) is read on the device: the launch covers an upper bound.
 __global__ void __launch_bounds__(kRunBlock)
 gather_runs(const std::uint32_t* __restrict__ node, const std::uint32_t* __restrict__ start,
             const int* __restrict__ T, int n, const std::uint32_t* __restrict__ sorted_slot,
-            const ibm::MarkerStencil* __restrict__ st, const Vec3* __restrict__ F, std::size_t N,
-            double* __restrict__ field) {
+            const double* __restrict__ D, const Vec3* __restrict__ F, std::size_t N, double* __restrict__ field) {
   const int r = blockIdx.x * blockDim.x + threadIdx.x;
   const int runs = *T;
   if (r >= runs) return;
   const int end = r + 1 < runs ? static_cast<int>(start[r + 1]) : n;
-  const Vec3 f = ibm::gather_node_force(sorted_slot, start[r], static_cast<std::size_t>(end), st, F);
+  const Vec3 f = ibm::gather_node_force(sorted_slot, start[r], static_cast<std::size_t>(end), D, F);
   const std::size_t nd = node[r];
   field[nd] = f.x;
   field[N + nd] = f.y;

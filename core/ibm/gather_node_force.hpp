@@ -29,20 +29,4 @@ RBC_HD_INLINE Vec3 gather_node_force(const Slot* slots, std::size_t begin, std::
   return {fx, fy, fz};
 }
 
-// The same sum with each weight recomputed from its marker's stencil (st[m], m = s / 64,
-// entry k = s % 64: D = stencil_weight, exactly stencil_node's) instead of read from a per-slot
-// array: the same values in the same order.
-template <class Slot>
-RBC_HD_INLINE Vec3 gather_node_force(const Slot* slots, std::size_t begin, std::size_t end, const MarkerStencil* st,
-                                     const Vec3* F) {
-  double fx = 0, fy = 0, fz = 0;
-  for (std::size_t j = begin; j < end; ++j) {
-    const Slot s = slots[j];
-    const Slot m = s / kStencilNodes, k = s % kStencilNodes;
-    const MarkerStencil& a = st[m];
-    add_contribution(stencil_weight(a.x.w[k & 3], a.y.w[(k >> 2) & 3], a.z.w[k >> 4]), F[m], fx, fy, fz);
-  }
-  return {fx, fy, fz};
-}
-
 }  // namespace rbc::ibm

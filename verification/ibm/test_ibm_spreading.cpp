@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "core/ibm/delta_cosine4.hpp"
-#include "core/ibm/gather_node_force.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_node_update.hpp"
@@ -283,27 +282,3 @@ TEST(IbmSpreading, StencilRowsEqualStencilNodeEntryByEntry) {
   EXPECT_EQ(checked, 112 * 64);
 }
 
-// The GPU gather recomputes each weight from its marker's stencil (gather_node_force with
-// MarkerStencil) instead of reading the reference's per-slot array: the node sums must be the
-// same bits, for runs of slots from several markers in ascending order.
-TEST(IbmSpreading, GatherFromStencilsEqualsGatherFromWeights) {
-  const Grid g{9, 7, 6};
-  std::vector<ibm::MarkerStencil> st;
-  std::vector<double> D;
-  std::vector<Vec3> F;
-  for (int m = 0; m < 40; ++m) {
-    st.push_back(ibm::marker_stencil(Vec3{0.37 * m - 3.1, -0.9 + 0.21 * m, 17.2 - 0.83 * m}));
-    F.push_back(Vec3{std::sin(1.0 + m), std::cos(0.5 * m), 1e-3 * m - 0.02});
-    for (int k = 0; k < ibm::kStencilNodes; ++k) D.push_back(ibm::stencil_node(st.back(), g, k).D);
-  }
-  std::vector<std::uint32_t> slots;  // every 3rd slot, ascending: entries of all 40 markers
-  for (std::uint32_t s = 1; s < D.size(); s += 3) slots.push_back(s);
-  for (std::size_t b = 0; b + 5 < slots.size(); b += 97) {
-    const Vec3 a = ibm::gather_node_force(slots.data(), b, slots.size(), D.data(), F.data());
-    const Vec3 c = ibm::gather_node_force(slots.data(), b, slots.size(), st.data(), F.data());
-    ASSERT_EQ(a.x, c.x);
-    ASSERT_EQ(a.y, c.y);
-    ASSERT_EQ(a.z, c.z);
-    ASSERT_NE(a.x, 0.0);
-  }
-}
