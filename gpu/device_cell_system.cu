@@ -208,7 +208,7 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
 
 void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
   Impl& d = *d_;
-  const double* u = device_of(fluid).device_velocity();
+  const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
   d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
   d.clock.end(kNodeUpdate);

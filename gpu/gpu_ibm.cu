@@ -63,7 +63,8 @@ struct GpuImmersedBoundary::Impl {
   // Atomic record: the markers of the last atomic spread (their stencils are what it wrote).
   DeviceBuffer<Vec3> prev_X;
   // Host-wrapper staging.
-  DeviceBuffer<double> h_u, h_field;
+  DeviceBuffer<Vec3> h_u;  // packed copy of the host's SoA velocity
+  DeviceBuffer<double> h_field;
   DeviceBuffer<Vec3> h_X, h_F, h_v;
 
   // Zero what the previous call wrote (or everything), then forget that record.
@@ -95,16 +96,16 @@ GpuImmersedBoundary& GpuImmersedBoundary::operator=(GpuImmersedBoundary&&) noexc
 
 // ---- device-pointer API -------------------------------------------------------------------
 
-void GpuImmersedBoundary::interpolate(const double* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v) {
+void GpuImmersedBoundary::interpolate(const Vec3* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v) {
   if (M <= 0) return;
   k::interpolate<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(d_u, g_, walls.top, walls.bottom, d_X, M, d_v);
   RBC_CUDA_CHECK_LAUNCH();
 }
 
-void GpuImmersedBoundary::advance(const double* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
+void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
                                   Vec3* d_X, int M) {
   if (M <= 0) return;
-  const ibm::LatticeVelocity vel{d_u, g_, walls.top, walls.bottom};
+  const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom};
   k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
 }
@@ -195,12 +196,22 @@ std::vector<std::size_t> GpuImmersedBoundary::touched_nodes() const {
 
 // ---- host wrappers ------------------------------------------------------------------------
 
+namespace {
+// The host's SoA velocity (3 * nodes) as the device's packed layout.
+std::vector<Vec3> packed(const std::vector<double>& u) {
+  const std::size_t N = u.size() / 3;
+  std::vector<Vec3> p(N);
+  for (std::size_t n = 0; n < N; ++n) p[n] = Vec3{u[n], u[N + n], u[2 * N + n]};
+  return p;
+}
+}  // namespace
+
 void GpuImmersedBoundary::interpolate_velocities(const std::vector<double>& u, const WallSpeeds& walls,
                                                  const std::vector<Vec3>& X, std::vector<Vec3>& v) {
   if (u.size() != 3 * g_.nodes()) throw std::invalid_argument("velocity field size != 3*nodes");
   ibm::check_markers_in_channel(g_, X);
   const int M = marker_count(X.size());
-  d_->h_u.upload(u);
+  d_->h_u.upload(packed(u));
   d_->h_X.upload(X);
   d_->h_v.resize(X.size());
   interpolate(d_->h_u.data(), walls, d_->h_X.data(), M, d_->h_v.data());
@@ -238,7 +249,7 @@ void GpuImmersedBoundary::advance_markers(const std::vector<double>& u, const Wa
   if (u.size() != 3 * g_.nodes()) throw std::invalid_argument("velocity field size != 3*nodes");
   ibm::check_markers_in_channel(g_, X);
   const int M = marker_count(X.size());
-  d_->h_u.upload(u);
+  d_->h_u.upload(packed(u));
   d_->h_X.upload(X);
   advance(d_->h_u.data(), walls, integrator, dt, d_->h_X.data(), M);
   d_->h_X.download(X);

@@ -43,8 +43,9 @@ class GpuImmersedBoundary {
   const Grid& grid() const { return g_; }
 
   // ---- device-pointer API -----------------------------------------------------------------
-  // d_u: velocity SoA (3 * nodes). d_v[m] = interpolated velocity at d_X[m], m < M.
-  void interpolate(const double* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v);
+  // d_u: packed velocity u[n] (DeviceFluid::device_velocity). d_v[m] = interpolated velocity at
+  // d_X[m], m < M.
+  void interpolate(const Vec3* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v);
 
   // d_field (SoA, 3 * nodes) = spread of d_F at d_X: fixed-order gather, bitwise equal to the
   // reference (verification build) and independent of the thread schedule in any build.
@@ -58,10 +59,11 @@ class GpuImmersedBoundary {
   void spread_atomic(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear = Clear::touched);
 
   // d_X[m] <- Euler or RK4 update on the frozen field d_u (advance_position, same stages).
-  void advance(const double* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M);
+  void advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M);
 
   // ---- host wrappers (tests; same semantics and checks as the reference functions) --------
-  // = reference::interpolate_velocities (throws as check_markers_in_channel).
+  // = reference::interpolate_velocities (throws as check_markers_in_channel); u is SoA as there
+  // (packed before the upload).
   void interpolate_velocities(const std::vector<double>& u, const WallSpeeds& walls,
                               const std::vector<Vec3>& X, std::vector<Vec3>& v);
   // = reference::spread_forces: field resized to 3 * nodes, whole field cleared first.

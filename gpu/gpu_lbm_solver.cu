@@ -103,7 +103,7 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
 
   void expect_macroscopic_every_step(bool on) override {
     fuse_ = on;
-    if (on) u_.resize(3 * N_);
+    if (on) u_.resize(N_);
   }
 
   double* device_force_field() override {
@@ -115,11 +115,10 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
     Fu_ = Vec3{};
     return F_.data();
   }
-  const double* device_velocity() override {
+  const Vec3* device_velocity() override {
     if (!u_fresh_) {  // not written by the last step: compute it now
-      u_.resize(3 * N_);
-      DeviceBuffer<double> drho(N_);
-      gpu::macroscopic<S><<<(N_ + 255) / 256, 256>>>(f_.data(), params(), drho.data(), u_.data());
+      u_.resize(N_);
+      gpu::macroscopic<S><<<(N_ + 255) / 256, 256>>>(f_.data(), params(), nullptr, nullptr, u_.data());
       RBC_CUDA_CHECK_LAUNCH();
       u_fresh_ = true;
     }
@@ -157,7 +156,8 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
   std::size_t N_;
   double tau0_;
   DeviceBuffer<S> f_, f_next_;
-  DeviceBuffer<double> tau_, F_, wall_m_, wall_rows_, u_;
+  DeviceBuffer<double> tau_, F_, wall_m_, wall_rows_;
+  DeviceBuffer<Vec3> u_;  // packed velocity (device_velocity)
   bool fuse_ = false, u_fresh_ = false;  // u_ written by step(); u_ belongs to the current f_
   ForceMode force_mode_ = ForceMode::none;
   Vec3 Fu_{};

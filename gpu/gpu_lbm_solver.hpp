@@ -19,10 +19,11 @@ class DeviceFluid {
   // The SoA force field (3 * nodes) the next steps use; switches the solver to ForceMode::field.
   // Zero on the first call; afterwards it holds what the caller last wrote.
   virtual double* device_force_field() = 0;
-  // Velocity (SoA, 3 * nodes) of the current populations, as FluidSolver::macroscopic: written by
-  // step() when expect_macroscopic_every_step(true) (with the force field that step used),
-  // otherwise computed on this call.
-  virtual const double* device_velocity() = 0;
+  // Velocity of the current populations, packed u[n] = (ux, uy, uz) (nodes entries; the values of
+  // FluidSolver::macroscopic): written by step() when expect_macroscopic_every_step(true) (with
+  // the force field that step used), otherwise computed on this call. Packed so that the
+  // interpolation reads one 24-byte record per stencil entry instead of three arrays.
+  virtual const Vec3* device_velocity() = 0;
   // Per-node relaxation time (nodes); switches to the tau field, initialised to tau0 on first use.
   virtual double* device_tau_field() = 0;
 };

@@ -28,8 +28,7 @@ constexpr int kRunBlock = 128;     // one thread per touched node (or per record
 // v(X_m) = sum_k D u over the 64 stencil entries in order k (eq. delta_f, ghost rule):
 // the reference's loop body, reference/ibm_interpolation.cpp.
 __global__ void __launch_bounds__(kMarkerBlock)
-interpolate(const double* __restrict__ u, Grid g, double wall_top, double wall_bottom,
-                    const Vec3* __restrict__ X, int M, Vec3* __restrict__ v) {
+interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bottom, const Vec3* __restrict__ X, int M, Vec3* __restrict__ v) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
   v[m] = ibm::interpolate_velocity(u, g, wall_top, wall_bottom, X[m]);
@@ -38,7 +37,7 @@ interpolate(const double* __restrict__ u, Grid g, double wall_top, double wall_b
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
 // reference/ibm_node_update.cpp. In place: each thread reads and writes only its marker.
 __global__ void __launch_bounds__(kMarkerBlock)
-advance(ibm::LatticeVelocity vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
+advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
                 int M) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;

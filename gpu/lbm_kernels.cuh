@@ -8,6 +8,7 @@
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/lbm/moving_wall.hpp"
+#include "core/vec3.hpp"
 
 namespace rbc::gpu {
 
@@ -19,7 +20,7 @@ struct StepParams {
   double Fux, Fuy, Fuz;
   double uw_top, uw_bottom;
   double* wall_m;     // SoA [3][2 nz nx]: momentum each wall node's links gave the fluid
-  double* u;          // SoA velocity of the new populations (kMacro), as macroscopic() below
+  Vec3* u;            // packed velocity u[n] of the new populations (kMacro), as macroscopic() below
 };
 
 // Fused pull streaming (periodic x, z; moving-wall bounce-back in y) + BGK/Guo collision.
@@ -75,9 +76,7 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
     RBC_UNROLL
     for (int i = 0; i < Q; ++i) fs[i] = static_cast<double>(static_cast<S>(f[i]));
     const auto m = lbm::moments_post_collision<double>(fs, Fx, Fy, Fz);
-    p.u[n] = m.ux;
-    p.u[N + n] = m.uy;
-    p.u[2 * N + n] = m.uz;
+    p.u[n] = Vec3{m.ux, m.uy, m.uz};
   }
 }
 
@@ -98,9 +97,12 @@ __global__ void wall_row_sums(const double* __restrict__ wall_m, int nx, int row
   out[3 * r + 2] = az;
 }
 
-// rho and u at the current time from the stored post-collision populations.
+// rho and u at the current time from the stored post-collision populations: rho and SoA u
+// (the FluidSolver interface's layout), or only the packed u[n] (rho == nullptr, packed != nullptr;
+// DeviceFluid::device_velocity).
 template <class S>
-__global__ void macroscopic(const S* __restrict__ f, StepParams p, double* __restrict__ rho, double* __restrict__ u) {
+__global__ void macroscopic(const S* __restrict__ f, StepParams p, double* __restrict__ rho, double* __restrict__ u,
+                            Vec3* __restrict__ packed = nullptr) {
   const std::size_t N = p.g.nodes();
   const std::size_t n = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
   if (n >= N) return;
@@ -109,6 +111,10 @@ __global__ void macroscopic(const S* __restrict__ f, StepParams p, double* __res
   for (int i = 0; i < d3q19::Q; ++i) fl[i] = static_cast<double>(f[i * N + n]);
   const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
   const auto m = lbm::moments_post_collision<double>(fl, Fx, Fy, Fz);
+  if (packed) {
+    packed[n] = Vec3{m.ux, m.uy, m.uz};
+    return;
+  }
   rho[n] = m.rho;
   u[n] = m.ux;
   u[N + n] = m.uy;

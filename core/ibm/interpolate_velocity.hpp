@@ -12,20 +12,36 @@
 
 namespace rbc::ibm {
 
-// u: velocity field SoA (u[a * nodes + n]). wall_top / wall_bottom: z-speeds of the walls at
-// Y = ny and Y = 0 during this step.
-RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double wall_top,
-                                        double wall_bottom, Vec3 X) {
-  const std::size_t N = g.nodes();
+// The velocity at fluid node (x, y, z): from the SoA field u[a * nodes + n] (the reference's
+// layout) or the packed field u[n] = (ux, uy, uz) (the GPU's: one 24-byte read per entry).
+struct FieldVelocity {
+  const double* u;
+  Grid g;
+  RBC_HD_INLINE Vec3 operator()(int x, int y, int z) const {
+    const std::size_t N = g.nodes(), n = g.index(x, y, z);
+    return {u[n], u[N + n], u[2 * N + n]};
+  }
+};
+struct PackedVelocity {
+  const Vec3* u;
+  Grid g;
+  RBC_HD_INLINE Vec3 operator()(int x, int y, int z) const { return u[g.index(x, y, z)]; }
+};
+
+// u_at(x, y, z): a node's velocity (the same doubles in either layout, so the same sum).
+// wall_top / wall_bottom: z-speeds of the walls at Y = ny and Y = 0 during this step.
+template <class NodeVelocity>
+RBC_HD_INLINE Vec3 interpolate_velocity_at(const NodeVelocity& u_at, const Grid& g, double wall_top,
+                                           double wall_bottom, Vec3 X) {
   const MarkerStencil st = marker_stencil(X);
   const StencilRows r = stencil_rows(st, g);  // entries in ascending k, as stencil_node
   Vec3 v{0, 0, 0};
   for (int kz = 0; kz < 4; ++kz)
     for (int ky = 0; ky < 4; ++ky) {
       for (int kx = 0; kx < 4; ++kx) {
-        const std::size_t n = g.index(r.x[kx], r.y[ky], r.z[kz]);
         const double D = stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
-        double ux = u[n], uy = u[N + n], uz = u[2 * N + n];
+        const Vec3 un = u_at(r.x[kx], r.y[ky], r.z[kz]);
+        double ux = un.x, uy = un.y, uz = un.z;
         if (r.side[ky] != 0) {  // ghost: 2 u_wall - u(mirror)
           const double uw = r.side[ky] > 0 ? wall_top : wall_bottom;
           ux = -ux;
@@ -40,14 +56,24 @@ RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double w
   return v;
 }
 
-// The interpolated field as a callable (for the node update, node_update.hpp).
-struct LatticeVelocity {
-  const double* u;
+// u: SoA field (u[a * nodes + n]) or packed field (u[n]).
+RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double wall_top, double wall_bottom,
+                                        Vec3 X) {
+  return interpolate_velocity_at(FieldVelocity{u, g}, g, wall_top, wall_bottom, X);
+}
+RBC_HD_INLINE Vec3 interpolate_velocity(const Vec3* u, const Grid& g, double wall_top, double wall_bottom, Vec3 X) {
+  return interpolate_velocity_at(PackedVelocity{u, g}, g, wall_top, wall_bottom, X);
+}
+
+// The interpolated field as a callable (for the node update, node_update.hpp); U = double (SoA)
+// or Vec3 (packed).
+template <class U>
+struct LatticeVelocityOf {
+  const U* u;
   Grid g;
   double wall_top, wall_bottom;
-  RBC_HD_INLINE Vec3 operator()(Vec3 X) const {
-    return interpolate_velocity(u, g, wall_top, wall_bottom, X);
-  }
+  RBC_HD_INLINE Vec3 operator()(Vec3 X) const { return interpolate_velocity(u, g, wall_top, wall_bottom, X); }
 };
+using LatticeVelocity = LatticeVelocityOf<double>;
 
 }  // namespace rbc::ibm

@@ -399,10 +399,15 @@ TEST(GpuIbm, DevicePathStaysInsideArraysForMarkersOutsideTheChannel) {
   const std::vector<Vec3> X = {{1e6, -3.0 * g.ny, -1e6}, {-2.5, 4.0 * g.ny, 3.3}, {4.4, -1.7, 2.2}, {3, 2.5, 3}};
   const auto F = random_vectors(X.size(), 1.0, 3);
   gpu::GpuImmersedBoundary ib(g);
-  gpu::DeviceBuffer<double> field, u;
-  gpu::DeviceBuffer<Vec3> dX, dF, dv(X.size());
+  gpu::DeviceBuffer<double> field;
+  gpu::DeviceBuffer<Vec3> u, dX, dF, dv(X.size());
   field.upload(std::vector<double>(3 * N + 2 * pad, guard));
-  u.upload(random_field(g, 0.1, 4));
+  {  // packed, as DeviceFluid::device_velocity
+    const auto soa = random_field(g, 0.1, 4);
+    std::vector<Vec3> p(N);
+    for (std::size_t n = 0; n < N; ++n) p[n] = Vec3{soa[n], soa[N + n], soa[2 * N + n]};
+    u.upload(p);
+  }
   dX.upload(X);
   dF.upload(F);
   ib.spread(dX.data(), dF.data(), static_cast<int>(X.size()), field.data() + pad);

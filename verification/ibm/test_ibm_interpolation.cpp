@@ -175,10 +175,14 @@ TEST(IbmInterpolation, ReadsOnlyTheField) {
 // sum over ibm::stencil_node (the order and weights spreading uses) bit for bit, including
 // ghost rows at both walls and markers several periods across the seams.
 TEST(IbmInterpolation, EqualsTheStencilNodeSumBitForBit) {
+  // Also the packed layout u[n] = (ux, uy, uz) (the GPU's, DeviceFluid::device_velocity):
+  // the same doubles, so the same sum bit for bit.
   const Grid g{9, 7, 6};
   const std::size_t N = g.nodes();
   std::vector<double> u(3 * N);
   for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::sin(0.37 * static_cast<double>(i)) * (1 + i % 7);
+  std::vector<Vec3> packed(N);
+  for (std::size_t n = 0; n < N; ++n) packed[n] = Vec3{u[n], u[N + n], u[2 * N + n]};
   const double top = 0.013, bottom = -0.021;
   int checked = 0;
   for (double X : {-20.3, 0.2, 4.71, 8.99})
@@ -197,6 +201,10 @@ TEST(IbmInterpolation, EqualsTheStencilNodeSumBitForBit) {
         EXPECT_EQ(w.x, v.x) << X << " " << Y << " " << Z;
         EXPECT_EQ(w.y, v.y);
         EXPECT_EQ(w.z, v.z);
+        const Vec3 p = ibm::interpolate_velocity(packed.data(), g, top, bottom, P);
+        EXPECT_EQ(p.x, v.x);
+        EXPECT_EQ(p.y, v.y);
+        EXPECT_EQ(p.z, v.z);
         ++checked;
       }
   EXPECT_EQ(checked, 112);
