@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
   const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   // One spreading variant: the coupled step timed as a whole, then with events per stage.
   enum class Spreading { gather, atomic, tiled };
+  std::vector<std::pair<std::string, std::vector<gpu::SpreadPhase>>> phases;  // per gather variant
   auto measure = [&](Spreading v) {
     cells.set_atomic_spreading(v == Spreading::atomic);
     cells.set_tiled_spreading(v == Spreading::tiled);
@@ -134,6 +135,12 @@ int main(int argc, char** argv) {
     for (int r = 0; r < kSteps * kRepeats; ++r) c.step();
     const gpu::CellStageTimes t = cells.stage_times();
     cells.set_stage_timing(false);
+    if (v != Spreading::atomic) {  // the spreader's own phases, over kSteps further steps
+      cells.set_spreading_phase_timing(true);
+      for (int r = 0; r < kSteps; ++r) c.step();
+      phases.push_back({v == Spreading::tiled ? "tiled gather" : "sorted gather", cells.spreading_phase_times()});
+      cells.set_spreading_phase_timing(false);
+    }
     return std::pair<double, gpu::CellStageTimes>{ms, t};
   };
   const auto [ms_coupled, st] = measure(Spreading::gather);
@@ -196,6 +203,10 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", st.viscosity / K, sa.viscosity / K, cells.indicator_updates(), s_start);
   std::printf("  %-22s %9.4f ms (one sample, host sums)\n", "observables", ms_obs);
+  for (const auto& [variant, list] : phases) {
+    std::printf("spreading phases, %s (CUDA events, per step over %d steps):\n", variant.c_str(), kSteps);
+    for (const gpu::SpreadPhase& p : list) std::printf("  %-34s %9.4f ms\n", p.name.c_str(), p.ms / kSteps);
+  }
   std::printf("memory (cudaMemGetInfo): %.1f B per lattice node (fluid alone %.1f), %.1f B per membrane node "
               "(membrane, IBM and sort buffers); this scene %.2f GB\n",
               per_node, per_node_lbm, per_marker, (mem0 - mem2) * 1e-9);

@@ -15,6 +15,7 @@
 #include "gpu/gpu_membrane.hpp"
 #include "gpu/gpu_observables.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
+#include "gpu/stage_clock.cuh"
 #include "core/ibm/marker_check.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
@@ -59,41 +60,6 @@ DeviceFluid& device_of(FluidSolver& fluid) {
   return *d;
 }
 
-// CUDA events around a stage, summed when read.
-struct StageClock {
-  bool on = false;
-  std::vector<std::pair<cudaEvent_t, cudaEvent_t>> marks[5];
-  void begin(int k) {
-    if (!on) return;
-    cudaEvent_t e;
-    RBC_CUDA_CHECK(cudaEventCreate(&e));
-    RBC_CUDA_CHECK(cudaEventRecord(e));
-    marks[k].push_back({e, nullptr});
-  }
-  void end(int k) {
-    if (!on) return;
-    cudaEvent_t e;
-    RBC_CUDA_CHECK(cudaEventCreate(&e));
-    RBC_CUDA_CHECK(cudaEventRecord(e));
-    marks[k].back().second = e;
-  }
-  double total(int k) const {
-    double ms = 0;
-    for (const auto& [a, b] : marks[k]) {
-      float t = 0;
-      RBC_CUDA_CHECK(cudaEventSynchronize(b));
-      RBC_CUDA_CHECK(cudaEventElapsedTime(&t, a, b));
-      ms += t;
-    }
-    return ms;
-  }
-  void clear() {
-    for (auto& v : marks)
-      for (auto& [a, b] : v) cudaEventDestroy(a), cudaEventDestroy(b);
-    for (auto& v : marks) v.clear();
-  }
-  ~StageClock() { clear(); }
-};
 enum Stage { kMembrane, kSpreading, kNodeUpdate, kVolume, kViscosity };
 
 }  // namespace
@@ -115,7 +81,7 @@ struct DeviceCellSystem::Impl {
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
-  StageClock clock;
+  StageClock<5> clock;
 
   Impl(const scene::Scene& s, const LatticeUnits& u, reference::CellSetup c)
       : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
@@ -272,9 +238,24 @@ void DeviceCellSystem::set_stage_timing(bool on) {
 }
 
 CellStageTimes DeviceCellSystem::stage_times() const {
-  const StageClock& c = d_->clock;
+  const StageClock<5>& c = d_->clock;
   return {c.total(kMembrane), c.total(kSpreading), c.total(kNodeUpdate), c.total(kVolume), c.total(kViscosity),
           d_->timed_steps};
+}
+
+void DeviceCellSystem::set_spreading_phase_timing(bool on) {
+  d_->ibm.set_phase_timing(on);
+  if (d_->tiled) d_->tiled->set_phase_timing(on);
+}
+
+std::vector<SpreadPhase> DeviceCellSystem::spreading_phase_times() const {
+  std::vector<SpreadPhase> out;
+  if (d_->tiled) {
+    for (const auto& p : d_->tiled->phase_times()) out.push_back({p.name, p.ms});
+  } else {
+    for (const auto& p : d_->ibm.phase_times()) out.push_back({p.name, p.ms});
+  }
+  return out;
 }
 
 }  // namespace rbc::gpu

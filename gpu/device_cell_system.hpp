@@ -24,6 +24,12 @@
 namespace rbc::gpu {
 
 // Accumulated device time per stage [ms] (CUDA events), when timing is on.
+// One phase of the spreading stage (CUDA events; the active spreader's phases).
+struct SpreadPhase {
+  std::string name;
+  double ms = 0;
+};
+
 struct CellStageTimes {
   double membrane = 0, spreading = 0, node_update = 0, volume = 0, viscosity = 0;
   long long steps = 0;  // spread_forces calls timed
@@ -55,6 +61,10 @@ class DeviceCellSystem final : public run::CellStages {
   // gather (docs/gpu.md).
   void set_tiled_spreading(bool on);
   void set_stage_timing(bool on);  // CUDA events around each stage
+  // CUDA events around the phases inside the active spreader (sorted or tiled gather; the atomic
+  // path has one phase, the stage itself); totals since the call that switched them on.
+  void set_spreading_phase_timing(bool on);
+  std::vector<SpreadPhase> spreading_phase_times() const;  // synchronises
   CellStageTimes stage_times() const;  // synchronises
 
  private:

@@ -20,6 +20,7 @@
 #include "core/ibm/marker_check.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_ibm.hpp"
+#include "gpu/stage_clock.cuh"
 #include "gpu/ibm_kernels.cuh"
 
 namespace rbc::gpu {
@@ -47,6 +48,7 @@ void reserve(DeviceBuffer<T>& b, std::size_t n) {
 }  // namespace
 
 struct GpuImmersedBoundary::Impl {
+  StageClock<4> clock;  // gather phases (set_phase_timing)
   // What the previous spread call wrote (for Clear::touched).
   enum class Record { none, gather, atomic };
   Record record = Record::none;
@@ -114,7 +116,9 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   Impl& s = *d_;
   const std::size_t N = g_.nodes();
   const int Mi = marker_count(M < 0 ? 0 : static_cast<std::size_t>(M));
+  s.clock.begin(0);
   s.clear(g_, d_field, clear == Clear::all);  // before any buffer below is rewritten
+  s.clock.end(0);
   if (Mi == 0) {
     RBC_CUDA_CHECK(cudaMemsetAsync(s.T.data(), 0, sizeof(int)));
     s.record = Impl::Record::gather;
@@ -135,10 +139,12 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   reserve(s.start, runs_max);
 
   // 1. contributions, slot order
+  s.clock.begin(1);
   k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
                                                                    k::WriteContribution{s.key.data(), s.D.data()});
   RBC_CUDA_CHECK_LAUNCH();
 
+  s.clock.next(1);
   // 2. stable sort by node on the bits a node index can use; then the runs. s.slot still holds
   //    the identity 0 .. n-1 (SortPairs leaves its input intact), so the value UniqueByKey keeps
   //    for each run, the first of its run, is the run's first position in the sorted order.
@@ -158,11 +164,13 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   RBC_CUDA_CHECK(cub::DeviceSelect::UniqueByKey(s.temp.data(), temp_bytes, s.key_sorted.data(), s.slot.data(),
                                                 s.node.data(), s.start.data(), s.T.data(), n));
 
+  s.clock.next(2);
   // 3. gather, one thread per touched node (the launch covers min(64 M, N) >= T)
   const unsigned run_blocks = blocks(runs_max, k::kRunBlock);
   k::gather_runs<<<run_blocks, k::kRunBlock>>>(s.node.data(), s.start.data(), s.T.data(), n, s.slot_sorted.data(),
                                               s.D.data(), d_F, N, d_field);
   RBC_CUDA_CHECK_LAUNCH();
+  s.clock.end(3);
   s.record = Impl::Record::gather;
   s.record_blocks = run_blocks;
   s.touched_valid = true;
@@ -181,6 +189,19 @@ void GpuImmersedBoundary::spread_atomic(const Vec3* d_X, const Vec3* d_F, int M,
   k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
                                                                    k::AtomicSpread{d_F, d_field, g_.nodes()});
   RBC_CUDA_CHECK_LAUNCH();
+}
+
+void GpuImmersedBoundary::set_phase_timing(bool on) {
+  d_->clock.clear();
+  d_->clock.on = on;
+}
+
+std::vector<GpuImmersedBoundary::Phase> GpuImmersedBoundary::phase_times() const {
+  static const char* const names[4] = {"clear previous", "contributions (key, D)", "radix sort + runs",
+                                       "gather per touched node"};
+  std::vector<Phase> out;
+  for (int k = 0; k < 4; ++k) out.push_back({names[k], d_->clock.total(k)});
+  return out;
 }
 
 std::vector<std::size_t> GpuImmersedBoundary::touched_nodes() const {

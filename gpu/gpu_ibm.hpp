@@ -74,6 +74,15 @@ class GpuImmersedBoundary {
   void advance_markers(const std::vector<double>& u, const WallSpeeds& walls, NodeIntegrator integrator,
                        double dt, std::vector<Vec3>& X);
 
+  // CUDA events around the phases of the gather spread() (benchmarks): total ms per phase since
+  // set_phase_timing(true); phase_times synchronises.
+  struct Phase {
+    const char* name;
+    double ms;
+  };
+  void set_phase_timing(bool on);
+  std::vector<Phase> phase_times() const;
+
   // Nodes written by the last gather spread(), ascending (= ForceSpreader::touched_nodes());
   // empty after an atomic spread. Copies from the device (synchronises).
   std::vector<std::size_t> touched_nodes() const;

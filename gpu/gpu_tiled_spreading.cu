@@ -12,6 +12,7 @@
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
+#include "gpu/stage_clock.cuh"
 
 namespace rbc::gpu {
 
@@ -88,6 +89,7 @@ unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) /
 }  // namespace
 
 struct GpuTiledSpreader::Impl {
+  StageClock<5> clock;  // phases (set_phase_timing)
   Grid g;
   Tiles t;
   std::size_t nbins = 0;
@@ -134,9 +136,11 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
     s.st.resize(M);
     for (DeviceBuffer<unsigned>* b : {&s.key, &s.key_sorted, &s.val, &s.val_sorted}) b->resize(M);
   }
+  s.clock.begin(0);
   if (M > 0) {
     stencils<<<blocks(M, 256), 256>>>(d_X, M, g, s.t, s.st.data(), s.key.data(), s.val.data(), s.active.data());
     RBC_CUDA_CHECK_LAUNCH();
+    s.clock.next(0);
     int bits = 1;
     while (bits < 32 && ((s.nbins - 1) >> bits) != 0) ++bits;
     std::size_t temp_bytes = 0;
@@ -149,21 +153,42 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
     temp_bytes = s.temp.size();
     RBC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(s.temp.data(), temp_bytes, s.key.data(), s.key_sorted.data(),
                                                    s.val.data(), s.val_sorted.data(), M, 0, bits));
+    s.clock.next(1);
     RBC_CUDA_CHECK(cudaMemsetAsync(s.begin.data(), 0, s.nbins * sizeof(int)));
     RBC_CUDA_CHECK(cudaMemsetAsync(s.end.data(), 0, s.nbins * sizeof(int)));
     bin_ranges<<<blocks(M, 256), 256>>>(s.key_sorted.data(), M, s.begin.data(), s.end.data());
     RBC_CUDA_CHECK_LAUNCH();
+    s.clock.end(2);
+  } else {
+    s.clock.end(0);
   }
+  s.clock.begin(3);
   zero_stale<<<nt, kTileNodes>>>(s.prev_list.data(), s.prev_count.data(), s.active.data(), g, s.t, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   RBC_CUDA_CHECK(cudaMemsetAsync(s.count.data(), 0, sizeof(int)));
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.count.data());
   RBC_CUDA_CHECK_LAUNCH();
+  s.clock.next(3);
   tile_gather<<<nt, kTileNodes>>>(s.list.data(), s.count.data(), g, s.t, s.begin.data(), s.end.data(),
                                   s.val_sorted.data(), s.st.data(), d_F, d_field);
   RBC_CUDA_CHECK_LAUNCH();
+  s.clock.end(4);
   std::swap(s.list, s.prev_list);
   std::swap(s.count, s.prev_count);
+}
+
+void GpuTiledSpreader::set_phase_timing(bool on) {
+  d_->clock.clear();
+  d_->clock.on = on;
+}
+
+std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
+  static const char* const names[5] = {"stencils, bins, tiles marked", "radix sort of M bins",
+                                       "bin ranges (memset + kernel)", "zero stale tiles + compact",
+                                       "gather per node of active tiles"};
+  std::vector<Phase> out;
+  for (int k = 0; k < 5; ++k) out.push_back({names[k], d_->clock.total(k)});
+  return out;
 }
 
 void GpuTiledSpreader::spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F,

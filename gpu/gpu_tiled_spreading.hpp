@@ -33,6 +33,15 @@ class GpuTiledSpreader {
   // promises nothing else wrote to the field since. Asynchronous (no host synchronisation).
   void spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field);
 
+  // CUDA events around the phases of spread() (benchmarks): total ms per phase since
+  // set_phase_timing(true); phase_times synchronises.
+  struct Phase {
+    const char* name;
+    double ms;
+  };
+  void set_phase_timing(bool on);
+  std::vector<Phase> phase_times() const;
+
   // Host wrapper (tests): field resized to 3 * nodes, whole field zeroed first.
   void spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field);
 
