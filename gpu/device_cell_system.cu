@@ -123,7 +123,9 @@ struct DeviceCellSystem::Impl {
 };
 
 DeviceCellSystem::DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u)
-    : d_(std::make_unique<Impl>(s, u, reference::make_cell_setup(s, u))) {}
+    : d_(std::make_unique<Impl>(s, u, reference::make_cell_setup(s, u))) {
+  set_atomic_spreading(s.spreading == "atomic");  // gpu.spreading (docs/scenes.md)
+}
 DeviceCellSystem::~DeviceCellSystem() = default;
 
 bool DeviceCellSystem::has_viscosity_contrast() const { return d_->lambda != 1.0; }
@@ -133,11 +135,14 @@ int DeviceCellSystem::num_markers() const { return d_->M; }
 std::vector<Vec3> DeviceCellSystem::nodes() const { return d_->host_nodes(); }
 
 std::vector<std::string> DeviceCellSystem::stage_lines() const {
-  char b[200];
+  char b[256];
   std::snprintf(b, sizeof b,
-                "gpu-cell-stages: %d cells, %d markers; membrane, sorted-gather spreading, %s node update%s%s on the "
+                "gpu-cell-stages: %d cells, %d markers; membrane, %s spreading, %s node update%s%s on the "
                 "device; observables from downloaded node state at samples",
-                d_->nc, d_->M, d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
+                d_->nc, d_->M,
+                d_->atomic ? "atomic (gpu.spreading; not bitwise reproducible)"
+                           : (d_->tiled ? "tiled-gather" : "sorted-gather"),
+                d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
                 d_->volume_constraint ? ", volume projection" : "",
                 has_viscosity_contrast() ? ", indicator and tau field" : "");
   return {b};

@@ -170,7 +170,7 @@ Scene load_scene_text(const std::string& text, const std::string& source,
     }
     if (!node.is_table()) {
       throw InputError("scene: top-level key '" + s + "' is not a section; did you mean " + nearest_key(s) +
-                       "? (keys live in sections: [domain] [fluid] [shear] [cells] [output])");
+                       "? (keys live in sections: [domain] [fluid] [shear] [cells] [gpu] [output])");
     }
     for (auto&& [key, value] : *node.as_table()) {
       const std::string k(key.str());
@@ -213,6 +213,7 @@ Scene load_scene_text(const std::string& text, const std::string& source,
   sc.kb = get<double>(root, "cells", "kb");
   sc.Gs = get<double>(root, "cells", "Gs");
   sc.a0 = get<double>(root, "cells", "a0");
+  sc.spreading = get<std::string>(root, "gpu", "spreading");
   sc.vtk = get<bool>(root, "output", "vtk");
   sc.vtk_interval = get<double>(root, "output", "vtk_interval");
   sc.progress_seconds = get<double>(root, "output", "progress_seconds");
@@ -258,6 +259,7 @@ std::string Scene::to_toml() const {
     << "\nindicator_bound = " << R(indicator_bound) << "\nshape = " << q(shape) << "\nmesh_level = " << mesh_level
     << "\nlaw = " << q(law) << "\nC = " << R(C) << "\nCa0 = " << R(Ca0) << "\nlambda = " << R(lambda) << "\nkb = " << R(kb)
     << "\nGs = " << R(Gs) << "\na0 = " << R(a0) << "\n";
+  o << "[gpu]\nspreading = " << q(spreading) << "\n";
   o << "[output]\nvtk = " << (vtk ? "true" : "false") << "\nvtk_interval = " << R(vtk_interval)
     << "\nprogress_seconds = " << R(progress_seconds) << "\n";
   return o.str();

@@ -30,6 +30,8 @@ struct Scene {
   int mesh_level = 4;
   std::string law = "skalak";
   double C = 100, Ca0 = 0.05, lambda = 5, kb = 5e-19, Gs = 4e-6, a0 = 4e-6;
+  // [gpu]
+  std::string spreading = "gather";
   // [output]
   bool vtk = true;
   double vtk_interval = 0, progress_seconds = 2;

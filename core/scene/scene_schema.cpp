@@ -76,6 +76,10 @@ std::vector<KeySpec> build() {
       real("cells", "kb", "J", "5e-19", 0, false, 1e-15, false, "bending modulus (Li et al. 2005)"),
       real("cells", "Gs", "N/m", "4e-6", 0, true, 1, false, "surface shear modulus (converts kb)"),
       real("cells", "a0", "m", "4e-6", 0, true, 1, false, "cell radius (converts kb)"),
+      // [gpu] implementation choices of the CUDA backend (no effect on the physics)
+      text("gpu", "spreading", "\"gather\"", {"gather", "atomic"},
+           "--backend gpu: fixed-order gather (bitwise the reference) or atomicAdd (faster; last bits vary "
+           "run to run); the reference backend gathers only"),
       // [output]
       boolean("output", "vtk", "true", "write VTK XML fields (ParaView) at the end of the run"),
       real("output", "vtk_interval", "strain", "0.0", 0, false, 1e7, false,
