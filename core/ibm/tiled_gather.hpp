@@ -166,22 +166,21 @@ RBC_HD_INLINE Vec3 gather_node_from_bins(const Grid& g, const int* begin, const 
 
 // ---- which tiles to visit ----------------------------------------------------------------------
 
+// Append v to a[0, n) unless it is there already.
+RBC_HD_INLINE void add_distinct(int* a, int& n, int v) {
+  for (int j = 0; j < n; ++j)
+    if (a[j] == v) return;
+  a[n++] = v;
+}
+
 // mark(tile) for every tile holding a node of the stencil (each distinct tile once).
 template <class Mark>
 RBC_HD_INLINE void for_each_touched_tile(const TileStencil& s, const Grid& g, const TileGrid& t, Mark mark) {
   int tx[4], ty[4], tz[4], nx = 0, ny = 0, nz = 0;
   for (int k = 0; k < 4; ++k) {
-    const int a = wrap_ahead(s.fx + k, g.nx) / kTileEdge, b = mirror_row(s.fy + k, g.ny) / kTileEdge,
-              c = wrap_ahead(s.fz + k, g.nz) / kTileEdge;
-    bool seen = false;
-    for (int j = 0; j < nx; ++j) seen = seen || tx[j] == a;
-    if (!seen) tx[nx++] = a;
-    seen = false;
-    for (int j = 0; j < ny; ++j) seen = seen || ty[j] == b;
-    if (!seen) ty[ny++] = b;
-    seen = false;
-    for (int j = 0; j < nz; ++j) seen = seen || tz[j] == c;
-    if (!seen) tz[nz++] = c;
+    add_distinct(tx, nx, wrap_ahead(s.fx + k, g.nx) / kTileEdge);
+    add_distinct(ty, ny, mirror_row(s.fy + k, g.ny) / kTileEdge);
+    add_distinct(tz, nz, wrap_ahead(s.fz + k, g.nz) / kTileEdge);
   }
   for (int c = 0; c < nz; ++c)
     for (int b = 0; b < ny; ++b)
