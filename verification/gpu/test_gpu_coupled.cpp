@@ -67,15 +67,15 @@ struct Run {
 
 Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir,
         bool atomic = false) {
-  const auto s = scene::load_scene_text(text, "coupled", sets);
+  // atomic: through the scene key gpu.spreading (docs/scenes.md), as `rbcrheo run --set` would.
+  const auto s = scene::load_scene_text(text, "coupled",
+                                        atomic ? sets + std::vector<std::string>{"gpu.spreading=atomic"} : sets);
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
   std::unique_ptr<run::CellStages> cells;
   if (gpu) {
     solver = gpu::make_lbm_solver(u.grid, u.tau0);
-    auto dev = std::make_unique<gpu::DeviceCellSystem>(s, u);
-    dev->set_atomic_spreading(atomic);
-    cells = std::move(dev);
+    cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
   } else {
     solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
     cells = std::make_unique<reference::CellSystem>(s, u);
