@@ -217,22 +217,12 @@ std::vector<std::size_t> GpuImmersedBoundary::touched_nodes() const {
 
 // ---- host wrappers ------------------------------------------------------------------------
 
-namespace {
-// The host's SoA velocity (3 * nodes) as the device's packed layout.
-std::vector<Vec3> packed(const std::vector<double>& u) {
-  const std::size_t N = u.size() / 3;
-  std::vector<Vec3> p(N);
-  for (std::size_t n = 0; n < N; ++n) p[n] = Vec3{u[n], u[N + n], u[2 * N + n]};
-  return p;
-}
-}  // namespace
-
 void GpuImmersedBoundary::interpolate_velocities(const std::vector<double>& u, const WallSpeeds& walls,
                                                  const std::vector<Vec3>& X, std::vector<Vec3>& v) {
   if (u.size() != 3 * g_.nodes()) throw std::invalid_argument("velocity field size != 3*nodes");
   ibm::check_markers_in_channel(g_, X);
   const int M = marker_count(X.size());
-  d_->h_u.upload(packed(u));
+  d_->h_u.upload(ibm::packed_velocity(u));
   d_->h_X.upload(X);
   d_->h_v.resize(X.size());
   interpolate(d_->h_u.data(), walls, d_->h_X.data(), M, d_->h_v.data());
@@ -270,7 +260,7 @@ void GpuImmersedBoundary::advance_markers(const std::vector<double>& u, const Wa
   if (u.size() != 3 * g_.nodes()) throw std::invalid_argument("velocity field size != 3*nodes");
   ibm::check_markers_in_channel(g_, X);
   const int M = marker_count(X.size());
-  d_->h_u.upload(packed(u));
+  d_->h_u.upload(ibm::packed_velocity(u));
   d_->h_X.upload(X);
   advance(d_->h_u.data(), walls, integrator, dt, d_->h_X.data(), M);
   d_->h_X.download(X);

@@ -5,6 +5,8 @@
 // the ghost value u_ghost = 2 u_wall - u(mirror), u_wall = (0, 0, wall speed): the linear
 // extrapolation through the wall, exact for a linear (Couette) profile, so the interpolated
 // velocity on the wall plane is the wall velocity.
+#include <vector>
+
 #include "core/ibm/marker_stencil.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/platform.hpp"
@@ -27,6 +29,14 @@ struct PackedVelocity {
   Grid g;
   RBC_HD_INLINE Vec3 operator()(int x, int y, int z) const { return u[g.index(x, y, z)]; }
 };
+
+// The SoA field (3 * nodes) in the packed layout (host; the GPU's host wrappers and tests).
+inline std::vector<Vec3> packed_velocity(const std::vector<double>& u) {
+  const std::size_t N = u.size() / 3;
+  std::vector<Vec3> p(N);
+  for (std::size_t n = 0; n < N; ++n) p[n] = Vec3{u[n], u[N + n], u[2 * N + n]};
+  return p;
+}
 
 // u_at(x, y, z): a node's velocity (the same doubles in either layout, so the same sum).
 // wall_top / wall_bottom: z-speeds of the walls at Y = ny and Y = 0 during this step.

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ibm/interpolate_velocity.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_ibm.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
@@ -402,12 +403,7 @@ TEST(GpuIbm, DevicePathStaysInsideArraysForMarkersOutsideTheChannel) {
   gpu::DeviceBuffer<double> field;
   gpu::DeviceBuffer<Vec3> u, dX, dF, dv(X.size());
   field.upload(std::vector<double>(3 * N + 2 * pad, guard));
-  {  // packed, as DeviceFluid::device_velocity
-    const auto soa = random_field(g, 0.1, 4);
-    std::vector<Vec3> p(N);
-    for (std::size_t n = 0; n < N; ++n) p[n] = Vec3{soa[n], soa[N + n], soa[2 * N + n]};
-    u.upload(p);
-  }
+  u.upload(ibm::packed_velocity(random_field(g, 0.1, 4)));  // packed, as DeviceFluid::device_velocity
   dX.upload(X);
   dF.upload(F);
   ib.spread(dX.data(), dF.data(), static_cast<int>(X.size()), field.data() + pad);

@@ -181,8 +181,7 @@ TEST(IbmInterpolation, EqualsTheStencilNodeSumBitForBit) {
   const std::size_t N = g.nodes();
   std::vector<double> u(3 * N);
   for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::sin(0.37 * static_cast<double>(i)) * (1 + i % 7);
-  std::vector<Vec3> packed(N);
-  for (std::size_t n = 0; n < N; ++n) packed[n] = Vec3{u[n], u[N + n], u[2 * N + n]};
+  const std::vector<Vec3> packed = ibm::packed_velocity(u);
   const double top = 0.013, bottom = -0.021;
   int checked = 0;
   for (double X : {-20.3, 0.2, 4.71, 8.99})
