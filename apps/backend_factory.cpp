@@ -27,10 +27,6 @@ std::unique_ptr<run::CellStages> make_cell_stages(const std::string& backend, co
 #ifdef RBC_HAVE_CUDA
   if (backend == "gpu") return std::make_unique<gpu::DeviceCellSystem>(s, u);
 #endif
-  if (s.spreading != "gather")
-    throw InputError("gpu.spreading = \"" + s.spreading +
-                     "\": the reference backend spreads by the fixed-order gather only; allowed with --backend "
-                     "reference: \"gather\" (or run with --backend gpu)");
   return std::make_unique<reference::CellSystem>(s, u);
 }
 

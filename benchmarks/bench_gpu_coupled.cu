@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
   const double s_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   // One spreading variant: the coupled step timed as a whole, then with events per stage.
   enum class Spreading { gather, atomic, tiled };
-  std::vector<std::pair<std::string, std::vector<gpu::SpreadPhase>>> phases;  // per gather variant
+  std::vector<std::pair<std::string, std::vector<gpu::SpreadPhase>>> phases;  // per variant with phases
   auto measure = [&](Spreading v) {
     cells.set_atomic_spreading(v == Spreading::atomic);
     cells.set_tiled_spreading(v == Spreading::tiled);
@@ -138,19 +138,22 @@ int main(int argc, char** argv) {
     if (v != Spreading::atomic) {  // the spreader's own phases, over kSteps further steps
       cells.set_spreading_phase_timing(true);
       for (int r = 0; r < kSteps; ++r) c.step();
-      phases.push_back({v == Spreading::tiled ? "tiled gather" : "sorted gather", cells.spreading_phase_times()});
+      phases.push_back({v == Spreading::tiled ? "tiles" : "sorted gather", cells.spreading_phase_times()});
       cells.set_spreading_phase_timing(false);
     }
     return std::pair<double, gpu::CellStageTimes>{ms, t};
   };
-  const auto [ms_coupled, st] = measure(Spreading::gather);
-  const double mem2 = free_bytes();  // after the spreading buffers have grown
+  // Tiles first: the memory per membrane node is that of the tiled run (the sorted gather's
+  // buffers, measured after it, are reported on their own).
+  const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
+  const double mem2 = free_bytes();
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
-  const double K = static_cast<double>(st.steps);
+  const double K = static_cast<double>(stl.steps);
+  const auto [ms_coupled, st] = measure(Spreading::gather);
+  const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
-  const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
-  cells.set_tiled_spreading(false);
+  cells.set_tiled_spreading(true);
   const auto t_obs = std::chrono::steady_clock::now();
   const run::CellObservables obs = cells.observe(*fluid, c.walls);
   const double ms_obs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_obs).count();
@@ -159,11 +162,17 @@ int main(int argc, char** argv) {
   int bits = 1;
   while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
   const double passes = std::ceil(bits / 8.0);
-  const double B_spread = 768 + 64 * 8 * 2 * passes + 768, B_atomic = 1536, B_update = 4 * 1536;
-  // Tiled gather, per marker: X 24, stencil 112 written + read, keys and values 4 x 4 (+ radix
-  // passes over 8 B), F 24, its bin's bounds 8; per lattice node (N / M per marker): the bins'
-  // begin/end cleared (8 B) and the force written (24 B; at this phi nearly every tile is active).
-  const double B_tiled = 24 + 2 * 112 + 16 + 8 * 2 * passes + 24 + 8 + 32.0 * N / M;
+  // Per marker. The fixed-point scale: X twice, F, its bin count (80 B).
+  // Sorted gather: keys and D written (768), radix passes over key + value (8 B each way), the
+  // gather reads slot, D, F (768).  Atomic: 64 x 3 integer atomics (1536), the conversion's
+  // atomicExch and field writes (2 x 1536), the clear of the previous stencils (1536).
+  // Tiles: stencils (X 24, stencil 112, bin, rank, count 16, tile flags 8), placement 20; each
+  // candidate (sorted index 4, stencil 112, F 24) is read by (11/8)^3 = 2.6 tiles; per lattice
+  // node (N / M per marker): the bin scan reads and writes 8 B, the field is written (24 B; at
+  // this phi nearly every tile is active).
+  const double B_scale = 80, B_update = 4 * 1536;
+  const double B_spread = B_scale + 768 + 64 * 8 * 2 * passes + 768, B_atomic = B_scale + 4 * 1536;
+  const double B_tiled = B_scale + 160 + 20 + 140 * std::pow(11.0 / 8.0, 3) + 32.0 * N / M;
   const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
   const double B_membrane = 3 * ne * (124 + 4) + 4 * nd * (128 + 4) + static_cast<double>(M) * 40;
   const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M, per_node_lbm = (mem0 - mem_lbm) / N;
@@ -182,34 +191,37 @@ int main(int argc, char** argv) {
               ms_fluid, 1.0, N / (ms_fluid * 1e-3) * 1e-6, 100 * ms_copy / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
+  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled gather", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
-  std::printf("breakdown per step (stage events, %lld steps; sorted gather | atomic):\n",
-              st.steps);
+  std::printf("breakdown per step (stage events, %lld steps; tiles | sorted gather):\n", stl.steps);
   auto line = [&](const char* name, double a, double b, double items, const char* unit, double bytes) {
     std::printf("  %-22s %9.4f | %9.4f ms   %8.3g %s/s   model %6.0f B/item -> %7.1f GB/s\n", name, a / K, b / K,
                 items / (a / K * 1e-3), unit, bytes, bytes * items / (a / K * 1e-3) * 1e-9);
   };
-  line("membrane (el+bend+vol)", st.membrane, sa.membrane, ne, "elements", B_membrane / ne);
-  std::printf("  %-22s %9.4f | %9.4f ms   %8.3g markers/s   model %4.0f | %4.0f B/marker -> %7.1f | %7.1f GB/s\n",
-              "spreading", st.spreading / K, sa.spreading / K, M / (st.spreading / K * 1e-3), B_spread, B_atomic,
-              B_spread * M / (st.spreading / K * 1e-3) * 1e-9, B_atomic * M / (sa.spreading / K * 1e-3) * 1e-9);
-  std::printf("  %-22s %9.4f ms (tiled gather)  %8.3g markers/s   model %4.0f B/marker -> %7.1f GB/s\n", "spreading",
-              stl.spreading / K, M / (stl.spreading / K * 1e-3), B_tiled, B_tiled * M / (stl.spreading / K * 1e-3) * 1e-9);
-  line("node update", st.node_update, sa.node_update, M, "markers", B_update);
-  std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", st.volume / K, sa.volume / K);
+  line("membrane (el+bend+vol)", stl.membrane, st.membrane, ne, "elements", B_membrane / ne);
+  auto spread_line = [&](const char* name, double ms_total, double bytes) {
+    const double ms = ms_total / K;
+    std::printf("  %-22s %9.4f ms   %8.3g markers/s   model %5.0f B/marker -> %7.1f GB/s\n", name, ms,
+                M / (ms * 1e-3), bytes, bytes * M / (ms * 1e-3) * 1e-9);
+  };
+  spread_line("spreading, tiles", stl.spreading, B_tiled);
+  spread_line("spreading, sorted", st.spreading, B_spread);
+  spread_line("spreading, atomic", sa.spreading, B_atomic);
+  line("node update", stl.node_update, st.node_update, M, "markers", B_update);
+  std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
-              "viscosity field", st.viscosity / K, sa.viscosity / K, cells.indicator_updates(), s_start);
+              "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);
   std::printf("  %-22s %9.4f ms (one sample, host sums)\n", "observables", ms_obs);
   for (const auto& [variant, list] : phases) {
     std::printf("spreading phases, %s (CUDA events, per step over %d steps):\n", variant.c_str(), kSteps);
     for (const gpu::SpreadPhase& p : list) std::printf("  %-34s %9.4f ms\n", p.name.c_str(), p.ms / kSteps);
   }
   std::printf("memory (cudaMemGetInfo): %.1f B per lattice node (fluid alone %.1f), %.1f B per membrane node "
-              "(membrane, IBM and sort buffers); this scene %.2f GB\n",
-              per_node, per_node_lbm, per_marker, (mem0 - mem2) * 1e-9);
+              "(membrane, IBM and tile buffers); this scene %.2f GB; the sorted gather's buffers add %.1f B per "
+              "membrane node\n",
+              per_node, per_node_lbm, per_marker, (mem0 - mem2) * 1e-9, (mem2 - mem3) / M);
   std::printf("largest scene on an 80 GB card at this phi and resolution: %.0f M lattice nodes (%.0f^3), %.0f cells\n",
               max_nodes * 1e-6, std::cbrt(max_nodes), max_nodes * markers_per_node / nn);
   std::printf("observables after the run: mu_sp %.4g, D %.4g (finite: %s)\n", obs.mu_sp, obs.taylor_D,

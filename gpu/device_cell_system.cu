@@ -125,6 +125,7 @@ struct DeviceCellSystem::Impl {
 DeviceCellSystem::DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u)
     : d_(std::make_unique<Impl>(s, u, reference::make_cell_setup(s, u))) {
   set_atomic_spreading(s.spreading == "atomic");  // gpu.spreading (docs/scenes.md)
+  set_tiled_spreading(s.spreading == "tiled");
 }
 DeviceCellSystem::~DeviceCellSystem() = default;
 
@@ -137,11 +138,10 @@ std::vector<Vec3> DeviceCellSystem::nodes() const { return d_->host_nodes(); }
 std::vector<std::string> DeviceCellSystem::stage_lines() const {
   char b[256];
   std::snprintf(b, sizeof b,
-                "gpu-cell-stages: %d cells, %d markers; membrane, %s spreading, %s node update%s%s on the "
+                "gpu-cell-stages: %d cells, %d markers; membrane, %s fixed-point spreading, %s node update%s%s on the "
                 "device; observables from downloaded node state at samples",
                 d_->nc, d_->M,
-                d_->atomic ? "atomic (gpu.spreading; not bitwise reproducible)"
-                           : (d_->tiled ? "tiled-gather" : "sorted-gather"),
+                d_->tiled ? "tiled" : (d_->atomic ? "atomic" : "sorted-gather"),
                 d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
                 d_->volume_constraint ? ", volume projection" : "",
                 has_viscosity_contrast() ? ", indicator and tau field" : "");

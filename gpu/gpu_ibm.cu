@@ -6,8 +6,10 @@
 //      is stable and the values enter in ascending slot order, so within a node the slots stay
 //      ascending: the reference's sequence exactly. The runs of equal node (touched nodes,
 //      ascending, with their first position) by cub::DeviceSelect::UniqueByKey.
-//   3. one thread per touched node sums its run in order                        gather_runs
+//   3. one thread per touched node adds its run in fixed point                  gather_runs
 // No atomics and no pass over the lattice except the first (or a Clear::all) clear.
+// Both paths add in fixed point (core/ibm/fixed_point_force.hpp) with the scale of
+// DeviceFixedScale, the reference's: the atomic path is bitwise too.
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_select.cuh>
 
@@ -19,6 +21,7 @@
 
 #include "core/ibm/marker_check.hpp"
 #include "gpu/device_buffer.hpp"
+#include "gpu/device_fixed_scale.hpp"
 #include "gpu/gpu_ibm.hpp"
 #include "gpu/stage_clock.cuh"
 #include "gpu/ibm_kernels.cuh"
@@ -48,7 +51,10 @@ void reserve(DeviceBuffer<T>& b, std::size_t n) {
 }  // namespace
 
 struct GpuImmersedBoundary::Impl {
+  explicit Impl(const Grid& g) : scale(g) {}
   StageClock<4> clock;  // gather phases (set_phase_timing)
+  DeviceFixedScale scale;
+  DeviceBuffer<unsigned long long> acc;  // atomic path: 3 N fixed-point sums, zero between calls
   // What the previous spread call wrote (for Clear::touched).
   enum class Record { none, gather, atomic };
   Record record = Record::none;
@@ -88,7 +94,7 @@ struct GpuImmersedBoundary::Impl {
   }
 };
 
-GpuImmersedBoundary::GpuImmersedBoundary(const Grid& g) : g_(g), d_(std::make_unique<Impl>()) {
+GpuImmersedBoundary::GpuImmersedBoundary(const Grid& g) : g_(g), d_(std::make_unique<Impl>(g)) {
   if (g.nodes() >= (std::size_t{1} << 32)) throw std::length_error("GpuImmersedBoundary: nodes >= 2^32");
   d_->T.resize(1);
 }
@@ -138,8 +144,9 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   reserve(s.node, runs_max);
   reserve(s.start, runs_max);
 
-  // 1. contributions, slot order
+  // 1. the fixed-point scale; contributions, slot order
   s.clock.begin(1);
+  s.scale.compute(d_X, d_F, Mi);
   k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
                                                                    k::WriteContribution{s.key.data(), s.D.data()});
   RBC_CUDA_CHECK_LAUNCH();
@@ -168,7 +175,7 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   // 3. gather, one thread per touched node (the launch covers min(64 M, N) >= T)
   const unsigned run_blocks = blocks(runs_max, k::kRunBlock);
   k::gather_runs<<<run_blocks, k::kRunBlock>>>(s.node.data(), s.start.data(), s.T.data(), n, s.slot_sorted.data(),
-                                              s.D.data(), d_F, N, d_field);
+                                              s.D.data(), d_F, s.scale.device(), N, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(3);
   s.record = Impl::Record::gather;
@@ -186,8 +193,17 @@ void GpuImmersedBoundary::spread_atomic(const Vec3* d_X, const Vec3* d_F, int M,
   if (Mi == 0) return;
   reserve(s.prev_X, Mi);
   RBC_CUDA_CHECK(cudaMemcpyAsync(s.prev_X.data(), d_X, Mi * sizeof(Vec3), cudaMemcpyDeviceToDevice));
-  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
-                                                                   k::AtomicSpread{d_F, d_field, g_.nodes()});
+  const std::size_t N = g_.nodes();
+  if (s.acc.size() != 3 * N) {
+    RBC_CUDA_CHECK(cudaStreamSynchronize(0));
+    s.acc.resize(3 * N);
+    RBC_CUDA_CHECK(cudaMemset(s.acc.data(), 0, 3 * N * sizeof(unsigned long long)));
+  }
+  s.scale.compute(d_X, d_F, Mi);
+  const unsigned nb = blocks(Mi, k::kSlotMarkers);
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, k::AtomicSpread{d_F, s.acc.data(), N, s.scale.device()});
+  RBC_CUDA_CHECK_LAUNCH();
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, k::FixedToField{s.acc.data(), d_field, N, s.scale.device()});
   RBC_CUDA_CHECK_LAUNCH();
 }
 

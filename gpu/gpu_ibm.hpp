@@ -47,15 +47,16 @@ class GpuImmersedBoundary {
   // d_X[m], m < M.
   void interpolate(const Vec3* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v);
 
-  // d_field (SoA, 3 * nodes) = spread of d_F at d_X: fixed-order gather, bitwise equal to the
-  // reference (verification build) and independent of the thread schedule in any build.
+  // d_field (SoA, 3 * nodes) = spread of d_F at d_X: the reference's gather, with its fixed-point
+  // sums (core/ibm/fixed_point_force.hpp), bitwise equal to it and independent of the thread
+  // schedule in either build.
   // Work O(M): 64 M contributions sorted by node (stable radix sort), one thread per touched
   // node. Throws std::length_error if 64 M > INT_MAX.
   void spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear = Clear::touched);
 
-  // Fast path: the same 64 M products D F_m, added with atomicAdd (double). NOT bitwise: the
-  // order of the additions at a node follows the thread schedule, so the last bits vary from
-  // run to run (verification/gpu/test_gpu_ibm.cpp measures the deviation from spread()).
+  // The same fixed-point contributions, added with 64-bit integer atomicAdd into a 3 N
+  // accumulator, then converted at each touched node (atomicExch). Integer sums are exact, so
+  // this is bitwise equal to spread() and the reference too, whatever the schedule.
   void spread_atomic(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear = Clear::touched);
 
   // d_X[m] <- Euler or RK4 update on the frozen field d_u (advance_position, same stages).

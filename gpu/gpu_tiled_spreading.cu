@@ -1,16 +1,20 @@
-// Tiled gather spreading (gpu/gpu_tiled_spreading.hpp; the logic is core/ibm/tiled_gather.hpp).
-#include <cub/device/device_radix_sort.cuh>
+// Tiled spreading in fixed point (gpu/gpu_tiled_spreading.hpp; the logic is
+// core/ibm/tiled_scatter.hpp, the arithmetic core/ibm/fixed_point_force.hpp).
+#include <cub/block/block_scan.cuh>
+#include <cub/device/device_scan.cuh>
 
 #include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/ibm/marker_check.hpp"
 #include "core/ibm/marker_stencil.hpp"
-#include "core/ibm/tiled_gather.hpp"
+#include "core/ibm/tiled_scatter.hpp"
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
+#include "gpu/device_fixed_scale.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "gpu/stage_clock.cuh"
 
@@ -18,49 +22,52 @@ namespace rbc::gpu {
 
 namespace {
 
-constexpr int T = ibm::kTileEdge;
-constexpr int kTileNodes = T * T * T;  // 64: one thread per node of a tile
+using namespace rbc::ibm;
+constexpr int kTileThreads = 256;
+static_assert(kMaxSegments <= 2 * kTileThreads, "two candidate segments per thread");
 
-using ibm::TileStencil;
-using Tiles = ibm::TileGrid;
-
-// Step 1: stencil and bin per marker; the tiles it touches are marked active.
-__global__ void stencils(const Vec3* __restrict__ X, int M, Grid g, Tiles t, TileStencil* __restrict__ st,
-                         unsigned* __restrict__ key, unsigned* __restrict__ val, unsigned char* __restrict__ active) {
+// Step 1: per marker its stencil, its bin and its rank in the bin (the count so far); the
+// tiles its stencil touches are marked active.
+__global__ void stencils(const Vec3* __restrict__ X, int M, Grid g, TileGrid t, TileStencil* __restrict__ st,
+                         unsigned* __restrict__ bin, int* __restrict__ rank, int* __restrict__ count,
+                         unsigned char* __restrict__ active) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
-  const TileStencil o = ibm::tile_stencil(ibm::marker_stencil(X[m]), g);
+  const MarkerStencil ms = marker_stencil(X[m]);
+  const TileStencil o = tile_stencil(ms, g);
   st[m] = o;
-  key[m] = static_cast<unsigned>(ibm::marker_bin(o, g));
-  val[m] = static_cast<unsigned>(m);
-  ibm::for_each_touched_tile(o, g, t, [active](int tile) { active[tile] = 1; });
+  const unsigned b = static_cast<unsigned>(stencil_bin(ms, g));
+  bin[m] = b;
+  rank[m] = atomicAdd(count + b, 1);
+  for_each_touched_tile(o, g, t, [active](int tile) { active[tile] = 1; });
 }
 
-// Bin ranges of the sorted markers (bins with no marker keep begin = end = 0).
-__global__ void bin_ranges(const unsigned* __restrict__ key, int M, int* __restrict__ begin, int* __restrict__ end) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= M) return;
-  const unsigned k = key[i];
-  if (i + 1 == M || key[i + 1] != k) end[k] = i + 1;
-  if (i == 0 || key[i - 1] != k) begin[k] = i;
+// Step 3: markers into bin order (within a bin in arrival order: the sums are exact), and the
+// counts back to zero for the next call.
+__global__ void place(const unsigned* __restrict__ bin, const int* __restrict__ rank, int M,
+                      const int* __restrict__ start, int* __restrict__ count, int* __restrict__ sorted) {
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m >= M) return;
+  const unsigned b = bin[m];
+  sorted[start[b] + rank[m]] = m;
+  count[b] = 0;
 }
 
-RBC_HD_INLINE bool tile_node(const Grid& g, const Tiles& t, int tile, int local, int& x, int& y, int& z) {
-  const int tx = tile % t.ntx, ty = (tile / t.ntx) % t.nty, tz = tile / (t.ntx * t.nty);
-  x = tx * T + local % T, y = ty * T + (local / T) % T, z = tz * T + local / (T * T);
-  return x < g.nx && y < g.ny && z < g.nz;
-}
-
-// Step 3: zero the tiles of the previous call that are not active now.
-__global__ void __launch_bounds__(kTileNodes) zero_stale(const int* __restrict__ list, const int* __restrict__ count,
-                                                         const unsigned char* __restrict__ active, Grid g, Tiles t,
-                                                         double* __restrict__ field) {
-  if (static_cast<int>(blockIdx.x) >= *count) return;
+// Step 4: zero the tiles of the previous call that are not active now.
+__global__ void __launch_bounds__(kTileThreads) zero_stale(const int* __restrict__ list, const int* __restrict__ n,
+                                                           const unsigned char* __restrict__ active, Grid g,
+                                                           TileGrid t, double* __restrict__ field) {
+  if (static_cast<int>(blockIdx.x) >= *n) return;
   const int tile = list[blockIdx.x];
-  int x, y, z;
-  if (active[tile] || !tile_node(g, t, tile, threadIdx.x, x, y, z)) return;
-  const std::size_t N = g.nodes(), n = g.index(x, y, z);
-  field[n] = 0.0, field[N + n] = 0.0, field[2 * N + n] = 0.0;
+  if (active[tile]) return;
+  const TileBox b = tile_box(t, g, tile);
+  const std::size_t N = g.nodes();
+  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
+    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
+    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
+    const std::size_t n = g.index(x, y, z);
+    field[n] = 0.0, field[N + n] = 0.0, field[2 * N + n] = 0.0;
+  }
 }
 
 // The active tiles into a list (flags reset for the next call).
@@ -71,17 +78,68 @@ __global__ void compact(unsigned char* __restrict__ active, int n, int* __restri
   list[atomicAdd(count, 1)] = i;
 }
 
-// Step 4: one block per active tile (blocks beyond *count return), one thread per node.
-__global__ void __launch_bounds__(kTileNodes)
-    tile_gather(const int* __restrict__ list, const int* __restrict__ count, Grid g, Tiles t,
-                const int* __restrict__ begin, const int* __restrict__ end, const unsigned* __restrict__ sorted_m,
-                const TileStencil* __restrict__ st, const Vec3* __restrict__ F, double* __restrict__ field) {
-  if (static_cast<int>(blockIdx.x) >= *count) return;
-  int x, y, z;
-  if (!tile_node(g, t, list[blockIdx.x], threadIdx.x, x, y, z)) return;
-  const Vec3 f = ibm::gather_node_from_bins(g, begin, end, sorted_m, st, F, x, y, z);
-  const std::size_t N = g.nodes(), n = g.index(x, y, z);
-  field[n] = f.x, field[N + n] = f.y, field[2 * N + n] = f.z;
+// Step 5: one block per active tile (blocks beyond *n return). The candidate segments
+// (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
+// candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
+// block writes every node of the tile.
+__global__ void __launch_bounds__(kTileThreads)
+    tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
+                 const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
+                 const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
+  using Scan = cub::BlockScan<int, kTileThreads>;
+  __shared__ unsigned long long acc[3 * kTileNodes];
+  __shared__ int seg_first[kMaxSegments], seg_pos[kMaxSegments];
+  __shared__ typename Scan::TempStorage scan_tmp;
+  if (static_cast<int>(blockIdx.x) >= *n) return;
+  const TileBox b = tile_box(t, g, list[blockIdx.x]);
+  const TileCandidates c = tile_candidates(b, g);
+  const int ns = c.segments();
+  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc[i] = 0;
+  int first[2] = {0, 0}, len[2] = {0, 0}, pos[2], total = 0;
+  for (int j = 0; j < 2; ++j) {
+    const int s = 2 * static_cast<int>(threadIdx.x) + j;
+    if (s >= ns) continue;
+    std::size_t fb, lb;
+    candidate_segment(c, g, s, fb, lb);
+    first[j] = start[fb];
+    len[j] = start[lb + 1] - first[j];
+  }
+  Scan(scan_tmp).ExclusiveSum(len, pos, total);
+  for (int j = 0; j < 2; ++j) {
+    const int s = 2 * static_cast<int>(threadIdx.x) + j;
+    if (s < ns) seg_first[s] = first[j], seg_pos[s] = pos[j];
+  }
+  __syncthreads();
+  const FixedScale sc = *scale;
+  for (int ci = threadIdx.x; ci < total; ci += kTileThreads) {
+    int lo = 0, hi = ns - 1;  // the last segment starting at or before ci
+    while (lo < hi) {
+      const int mid = (lo + hi + 1) / 2;
+      if (seg_pos[mid] <= ci) lo = mid;
+      else hi = mid - 1;
+    }
+    const int m = sorted[seg_first[lo] + (ci - seg_pos[lo])];
+    const TileStencil s = st[m];
+    const TileRowMasks r = tile_row_masks(s, g, b);
+    if (!(r.x && r.y && r.z)) continue;
+    const Vec3 Fm = F[m];
+    for_each_entry_in_tile(s, r, [&](int l, double D) {
+      const FixedForce q = quantized_contribution(D, Fm, sc);
+      atomicAdd(acc + l, static_cast<unsigned long long>(q.x));
+      atomicAdd(acc + kTileNodes + l, static_cast<unsigned long long>(q.y));
+      atomicAdd(acc + 2 * kTileNodes + l, static_cast<unsigned long long>(q.z));
+    });
+  }
+  __syncthreads();
+  const std::size_t N = g.nodes();
+  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
+    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
+    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
+    const std::size_t nd = g.index(x, y, z);
+    field[nd] = dequantize(static_cast<std::uint64_t>(acc[l]), sc);
+    field[N + nd] = dequantize(static_cast<std::uint64_t>(acc[kTileNodes + l]), sc);
+    field[2 * N + nd] = dequantize(static_cast<std::uint64_t>(acc[2 * kTileNodes + l]), sc);
+  }
 }
 
 unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) / b); }
@@ -89,34 +147,39 @@ unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) /
 }  // namespace
 
 struct GpuTiledSpreader::Impl {
-  StageClock<5> clock;  // phases (set_phase_timing)
+  explicit Impl(const Grid& grid) : g(grid), t(tile_grid(grid)), nbins(bin_count(grid)), scale(grid) {}
   Grid g;
-  Tiles t;
-  std::size_t nbins = 0;
+  TileGrid t;
+  std::size_t nbins;
+  DeviceFixedScale scale;
+  StageClock<5> clock;  // phases (set_phase_timing)
   DeviceBuffer<TileStencil> st;
-  DeviceBuffer<unsigned> key, key_sorted, val, val_sorted;
-  DeviceBuffer<int> begin, end, list, prev_list, count, prev_count;
+  DeviceBuffer<unsigned> bin;
+  DeviceBuffer<int> rank, sorted, count, start, list, prev_list, n, prev_n;
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
 
-GpuTiledSpreader::GpuTiledSpreader(const Grid& g) : d_(std::make_unique<Impl>()) {
+GpuTiledSpreader::GpuTiledSpreader(const Grid& g) {
+  if (bin_count(g) >= static_cast<std::size_t>(INT_MAX)) throw std::length_error("tiled spreading: too many lattice nodes");
+  d_ = std::make_unique<Impl>(g);
   Impl& s = *d_;
-  s.g = g;
-  s.t = ibm::tile_grid(g);
-  s.nbins = ibm::bin_count(g);
-  if (s.nbins > static_cast<std::size_t>(INT_MAX)) throw std::length_error("tiled spreading: too many lattice nodes");
-  const int n = s.t.count();
-  for (DeviceBuffer<int>* b : {&s.list, &s.prev_list}) b->resize(n);
-  s.begin.resize(s.nbins);
-  s.end.resize(s.nbins);
-  s.count.resize(1);
-  s.prev_count.resize(1);
-  RBC_CUDA_CHECK(cudaMemset(s.prev_count.data(), 0, sizeof(int)));
-  s.active.resize(n);
-  RBC_CUDA_CHECK(cudaMemset(s.active.data(), 0, n));
+  const int nt = s.t.count();
+  for (DeviceBuffer<int>* b : {&s.list, &s.prev_list}) b->resize(nt);
+  s.count.resize(s.nbins + 1);  // count[nbins] stays 0: start[nbins] = M
+  RBC_CUDA_CHECK(cudaMemset(s.count.data(), 0, (s.nbins + 1) * sizeof(int)));
+  s.start.resize(s.nbins + 1);
+  s.n.resize(1);
+  s.prev_n.resize(1);
+  RBC_CUDA_CHECK(cudaMemset(s.prev_n.data(), 0, sizeof(int)));
+  s.active.resize(nt);
+  RBC_CUDA_CHECK(cudaMemset(s.active.data(), 0, nt));
+  std::size_t temp_bytes = 0;
+  RBC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, temp_bytes, s.count.data(), s.start.data(),
+                                               static_cast<int>(s.nbins + 1)));
+  s.temp.resize(std::max<std::size_t>(temp_bytes, 1));
 }
 GpuTiledSpreader::~GpuTiledSpreader() = default;
 
@@ -126,55 +189,45 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
   const int nt = s.t.count();
   if (s.clear_all) {
     RBC_CUDA_CHECK(cudaMemsetAsync(d_field, 0, 3 * g.nodes() * sizeof(double)));
-    RBC_CUDA_CHECK(cudaMemsetAsync(s.prev_count.data(), 0, sizeof(int)));
+    RBC_CUDA_CHECK(cudaMemsetAsync(s.prev_n.data(), 0, sizeof(int)));
     s.clear_all = false;
   }
-  // Slots 64 m + k are 32-bit (core/ibm/tiled_gather.hpp).
-  if (M > static_cast<int>((UINT32_MAX / ibm::kStencilNodes))) throw std::length_error("tiled spreading: too many markers");
+  if (M < 0) M = 0;
   if (M > 0 && static_cast<std::size_t>(M) > s.st.size()) {
     RBC_CUDA_CHECK(cudaDeviceSynchronize());
     s.st.resize(M);
-    for (DeviceBuffer<unsigned>* b : {&s.key, &s.key_sorted, &s.val, &s.val_sorted}) b->resize(M);
+    s.bin.resize(M);
+    for (DeviceBuffer<int>* b : {&s.rank, &s.sorted}) b->resize(M);
   }
   s.clock.begin(0);
+  s.scale.compute(d_X, d_F, M);
+  s.clock.next(0);
   if (M > 0) {
-    stencils<<<blocks(M, 256), 256>>>(d_X, M, g, s.t, s.st.data(), s.key.data(), s.val.data(), s.active.data());
+    stencils<<<blocks(M, 256), 256>>>(d_X, M, g, s.t, s.st.data(), s.bin.data(), s.rank.data(), s.count.data(),
+                                       s.active.data());
     RBC_CUDA_CHECK_LAUNCH();
-    s.clock.next(0);
-    int bits = 1;
-    while (bits < 32 && ((s.nbins - 1) >> bits) != 0) ++bits;
-    std::size_t temp_bytes = 0;
-    RBC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, temp_bytes, s.key.data(), s.key_sorted.data(),
-                                                   s.val.data(), s.val_sorted.data(), M, 0, bits));
-    if (s.temp.size() < temp_bytes) {
-      RBC_CUDA_CHECK(cudaDeviceSynchronize());
-      s.temp.resize(temp_bytes);
-    }
-    temp_bytes = s.temp.size();
-    RBC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(s.temp.data(), temp_bytes, s.key.data(), s.key_sorted.data(),
-                                                   s.val.data(), s.val_sorted.data(), M, 0, bits));
-    s.clock.next(1);
-    RBC_CUDA_CHECK(cudaMemsetAsync(s.begin.data(), 0, s.nbins * sizeof(int)));
-    RBC_CUDA_CHECK(cudaMemsetAsync(s.end.data(), 0, s.nbins * sizeof(int)));
-    bin_ranges<<<blocks(M, 256), 256>>>(s.key_sorted.data(), M, s.begin.data(), s.end.data());
-    RBC_CUDA_CHECK_LAUNCH();
-    s.clock.end(2);
-  } else {
-    s.clock.end(0);
   }
-  s.clock.begin(3);
-  zero_stale<<<nt, kTileNodes>>>(s.prev_list.data(), s.prev_count.data(), s.active.data(), g, s.t, d_field);
+  s.clock.next(1);
+  std::size_t temp_bytes = s.temp.size();
+  RBC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), temp_bytes, s.count.data(), s.start.data(),
+                                               static_cast<int>(s.nbins + 1)));
+  if (M > 0) {
+    place<<<blocks(M, 256), 256>>>(s.bin.data(), s.rank.data(), M, s.start.data(), s.count.data(), s.sorted.data());
+    RBC_CUDA_CHECK_LAUNCH();
+  }
+  s.clock.next(2);
+  zero_stale<<<nt, kTileThreads>>>(s.prev_list.data(), s.prev_n.data(), s.active.data(), g, s.t, d_field);
   RBC_CUDA_CHECK_LAUNCH();
-  RBC_CUDA_CHECK(cudaMemsetAsync(s.count.data(), 0, sizeof(int)));
-  compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.count.data());
+  RBC_CUDA_CHECK(cudaMemsetAsync(s.n.data(), 0, sizeof(int)));
+  compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(3);
-  tile_gather<<<nt, kTileNodes>>>(s.list.data(), s.count.data(), g, s.t, s.begin.data(), s.end.data(),
-                                  s.val_sorted.data(), s.st.data(), d_F, d_field);
+  tile_scatter<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(),
+                                     d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(4);
   std::swap(s.list, s.prev_list);
-  std::swap(s.count, s.prev_count);
+  std::swap(s.n, s.prev_n);
 }
 
 void GpuTiledSpreader::set_phase_timing(bool on) {
@@ -183,9 +236,9 @@ void GpuTiledSpreader::set_phase_timing(bool on) {
 }
 
 std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
-  static const char* const names[5] = {"stencils, bins, tiles marked", "radix sort of M bins",
-                                       "bin ranges (memset + kernel)", "zero stale tiles + compact",
-                                       "gather per node of active tiles"};
+  static const char* const names[5] = {"fixed-point scale", "stencils, bin counts, tiles marked",
+                                       "scan of bin counts + placement", "zero stale tiles + compact",
+                                       "scatter per active tile"};
   std::vector<Phase> out;
   for (int k = 0; k < 5; ++k) out.push_back({names[k], d_->clock.total(k)});
   return out;

@@ -1,18 +1,18 @@
 #pragma once
-// Tiled gather spreading (host header: no CUDA types): the sum of reference::ForceSpreader,
-// f(x_n) = sum over the node's stencil entries in ascending slot 64 m + k of D F_m
-// (core/ibm/marker_stencil.hpp), without sorting the 64 M contributions
-// (core/ibm/tiled_gather.hpp holds the logic, host and device):
-//   1. per marker: its stencil (first node and weights per axis) and its bin, the first node;
-//      the 4^3 tiles its stencil touches are marked active;
-//   2. markers sorted by bin (stable radix sort of M keys: ascending m within a bin);
+// Tiled spreading (host header: no CUDA types): the field of reference::ForceSpreader bit for
+// bit, f(x_n) = sum_m F_m D(x_n - X_m) in fixed point (core/ibm/fixed_point_force.hpp), without
+// sorting the 64 M contributions and without global atomics on the field (the logic,
+// host and device, is core/ibm/tiled_scatter.hpp):
+//   0. the fixed-point scale (DeviceFixedScale: max |F| and the most markers in one bin);
+//   1. per marker: its stencil and bin (its first node), its rank in the bin (an atomic count);
+//      the 8^3 tiles its stencil touches are marked active;
+//   2. an exclusive scan of the bin counts, and the markers placed in bin order;
 //   3. nodes of tiles active at the previous call but not now are zeroed;
-//   4. one block per active tile, one thread per node: the candidates are the markers of the
-//      up to 4 x 6 x 4 bins that can reach the node; the thread sums their entries at the node
-//      in ascending slot (gather_node_from_bins).
-// Work: a radix sort of M keys plus O(64 bins + entries) per active node. DRAM traffic: about
-// 150 B per marker (stencil and sort keys) plus 24 B per active node and 8 B per bin; the
-// reference's radix sort of the 64 M contributions moved about 4.9 kB per marker (docs/gpu.md).
+//   4. one block per active tile: its candidates (a few runs of binned markers) add their
+//      entries in the tile to a shared-memory integer accumulator; the block then writes every
+//      node of the tile.
+// Work: O(M) plus a scan over the bins (one per lattice node) per call; DRAM traffic about
+// 200 B per marker plus 4 B per bin and 24 B per active node (bench_gpu_coupled prints it).
 #include <memory>
 #include <vector>
 

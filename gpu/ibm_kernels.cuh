@@ -3,12 +3,14 @@
 // same core/ibm/ functions as reference/ibm_interpolation.cpp, ibm_spreading.cpp and
 // ibm_node_update.cpp; only the loops differ. Every sum that the reference evaluates in a fixed
 // order is evaluated in that order by one thread here, so the verification build (--fmad=false)
-// reproduces it bit for bit. The one exception is spread_atomic_op (documented fast path).
+// reproduces it bit for bit. Spreading adds in fixed point (core/ibm/fixed_point_force.hpp), so
+// its atomic path is bitwise too.
 #include <cuda_runtime.h>
 
 #include <cstddef>
 #include <cstdint>
 
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/ibm/gather_node_force.hpp"
 #include "core/ibm/interpolate_velocity.hpp"
 #include "core/ibm/marker_stencil.hpp"
@@ -84,17 +86,36 @@ __global__ void __launch_bounds__(kMarkerBlock) iota(std::uint32_t* __restrict__
   if (i < n) a[i] = static_cast<std::uint32_t>(i);
 }
 
-// Fast path: f(x_n) += D F_m with atomicAdd. The products are the gather's, but the order of
-// the additions at a node is the hardware's: not bitwise reproducible.
+// Atomic path, step 1: acc(x_n) += q(D F_m), 64-bit integer atomics into a zeroed accumulator
+// (3 N, SoA). Integer sums are exact, so the schedule does not change the result.
 struct AtomicSpread {
   const Vec3* F;
+  unsigned long long* acc;
+  std::size_t N;
+  const ibm::FixedScale* scale;
+  __device__ void operator()(int m, std::uint32_t, const ibm::StencilNode& e) const {
+    const ibm::FixedForce q = ibm::quantized_contribution(e.D, F[m], *scale);
+    atomicAdd(acc + e.node, static_cast<unsigned long long>(q.x));
+    atomicAdd(acc + N + e.node, static_cast<unsigned long long>(q.y));
+    atomicAdd(acc + 2 * N + e.node, static_cast<unsigned long long>(q.z));
+  }
+};
+
+// Atomic path, step 2: each touched node's sum to the field, and the accumulator back to zero.
+// The first of a node's entries takes the sum (atomicExch); the others find 0 and write
+// nothing (a zero sum leaves the cleared 0.0, the reference's dequantize(0)).
+struct FixedToField {
+  unsigned long long* acc;
   double* field;
   std::size_t N;
-  __device__ void operator()(int m, std::uint32_t, const ibm::StencilNode& e) const {
-    const Vec3 Fm = F[m];
-    atomicAdd(field + e.node, e.D * Fm.x);
-    atomicAdd(field + N + e.node, e.D * Fm.y);
-    atomicAdd(field + 2 * N + e.node, e.D * Fm.z);
+  const ibm::FixedScale* scale;
+  __device__ void operator()(int, std::uint32_t, const ibm::StencilNode& e) const {
+    const ibm::FixedScale sc = *scale;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t i = a * N + e.node;
+      const unsigned long long v = atomicExch(acc + i, 0ull);
+      if (!sc.finite || v != 0) field[i] = ibm::dequantize(static_cast<std::uint64_t>(v), sc);
+    }
   }
 };
 
@@ -113,18 +134,19 @@ struct ZeroStencilNode {
 // ---- gather over the sorted contributions ------------------------------------------------
 
 // Step 3 of the gather: touched node r (= node[r]) owns the sorted contributions
-// [start[r], start[r + 1]) (the last run ends at n); it sums D F_m over them in that order
-// (ascending slot 64 m + k), from 0.0, fx, fy, fz separately, exactly the reference's loop.
+// [start[r], start[r + 1]) (the last run ends at n); it adds their D F_m in fixed point with
+// the reference's function (gather_node_force).
 // *T (number of touched nodes) is read on the device: the launch covers an upper bound.
 __global__ void __launch_bounds__(kRunBlock)
 gather_runs(const std::uint32_t* __restrict__ node, const std::uint32_t* __restrict__ start,
             const int* __restrict__ T, int n, const std::uint32_t* __restrict__ sorted_slot,
-            const double* __restrict__ D, const Vec3* __restrict__ F, std::size_t N, double* __restrict__ field) {
+            const double* __restrict__ D, const Vec3* __restrict__ F, const ibm::FixedScale* __restrict__ scale,
+            std::size_t N, double* __restrict__ field) {
   const int r = blockIdx.x * blockDim.x + threadIdx.x;
   const int runs = *T;
   if (r >= runs) return;
   const int end = r + 1 < runs ? static_cast<int>(start[r + 1]) : n;
-  const Vec3 f = ibm::gather_node_force(sorted_slot, start[r], static_cast<std::size_t>(end), D, F);
+  const Vec3 f = ibm::gather_node_force(sorted_slot, start[r], static_cast<std::size_t>(end), D, F, *scale);
   const std::size_t nd = node[r];
   field[nd] = f.x;
   field[N + nd] = f.y;

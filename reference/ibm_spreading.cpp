@@ -1,15 +1,36 @@
 #include "reference/ibm_spreading.hpp"
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <stdexcept>
 
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/ibm/gather_node_force.hpp"
+#include "core/ibm/marker_bins.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "reference/ibm_interpolation.hpp"
 
 namespace rbc::reference {
 
 ForceSpreader::ForceSpreader(const Grid& g) : g_(g) {}
+
+// The fixed-point scale (core/ibm/fixed_point_force.hpp): Fmax over the markers' components and
+// the most markers in one bin (core/ibm/marker_bins.hpp). Maxima and counts: order-free.
+ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& X, const std::vector<Vec3>& F) {
+  double Fmax = 0;
+  bool finite = true;
+  for (const Vec3& f : F) {
+    const double a = ibm::max_abs_component(f);
+    if (!(a <= DBL_MAX)) finite = false;
+    else Fmax = std::max(Fmax, a);
+  }
+  if (bin_markers_.size() != ibm::bin_count(g_)) bin_markers_.assign(ibm::bin_count(g_), 0);
+  long long most = 0;
+  for (const Vec3& p : X) most = std::max<long long>(most, ++bin_markers_[ibm::stencil_bin(ibm::marker_stencil(p), g_)]);
+  for (const Vec3& p : X) bin_markers_[ibm::stencil_bin(ibm::marker_stencil(p), g_)] = 0;  // ready for the next call
+  return ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
+}
 
 void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field,
                            Clear clear) {
@@ -30,6 +51,8 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
     for (long r = 0; r < T; ++r)
       for (int a = 0; a < 3; ++a) field[a * N + touched_[r]] = 0.0;
   }
+
+  scale_ = scale_of(X, F);
 
   // 1. Contributions, 64 per marker (mirror rule applied by stencil_node), in slot order.
   c_.resize(static_cast<std::size_t>(K) * M);
@@ -69,10 +92,10 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
   for (const Contribution& e : c_) order_[next_[rank_[e.node]]++] = e.slot;
   for (std::size_t r = 0; r < T; ++r) rank_[touched_[r]] = -1;  // ready for the next call
 
-  // 3. Gather: each touched node sums its contributions in the sorted order.
+  // 3. Gather: each touched node sums its contributions (fixed point: any order gives these bits).
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < static_cast<long>(T); ++r) {
-    const Vec3 f = ibm::gather_node_force(order_.data(), run_[r], run_[r + 1], D_.data(), F.data());
+    const Vec3 f = ibm::gather_node_force(order_.data(), run_[r], run_[r + 1], D_.data(), F.data(), scale_);
     const std::size_t n = touched_[r];
     field[n] = f.x;
     field[N + n] = f.y;

@@ -1,14 +1,14 @@
 #pragma once
 // Reference (OpenMP) IBM spreading of marker forces onto the lattice force field,
 //   f(x_n) = sum_m F_m D(x_n - X_m)          (paper eq. delta_f, lattice units dx = 1),
-// written as a GATHER in a fixed order (DESIGN principle 3), so the field is bitwise
-// independent of the thread count and of how markers are split over threads:
+// written as a GATHER whose sums are in 64-bit fixed point (core/ibm/fixed_point_force.hpp,
+// decision 38), so the field is bitwise independent of the thread count and of any order:
+//   0. the scale 2^-e of the fixed point, from max |F| and the most markers in one bin;
 //   1. every marker lists its 64 stencil contributions (fluid node, marker m, slot k, D),
 //      a ghost row's contribution going to its mirror row (core/ibm/marker_stencil.hpp);
-//   2. the contributions are ordered by (node, 64 m + k), a unique total order (a counting
-//      sort over the touched nodes);
-//   3. each touched node sums D F_m over its contributions in that order; untouched nodes
-//      hold 0.
+//   2. the contributions are grouped by node (a counting sort over the touched nodes);
+//   3. each touched node adds its contributions, each rounded to a multiple of 2^-e, as
+//      integers, and converts the sum back once; untouched nodes hold 0.
 // Work is O(M) in the number of markers M (plus sorting the touched nodes), never a pass over
 // the lattice, except the
 // optional full clear (Clear::all). The field feeds the Guo forcing
@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/vec3.hpp"
 
@@ -40,13 +41,18 @@ class ForceSpreader {
 
   // Nodes written by the last call, ascending (the nodes Clear::touched zeroes next time).
   const std::vector<std::size_t>& touched_nodes() const { return touched_; }
+  // The fixed-point scale of the last call.
+  const ibm::FixedScale& last_scale() const { return scale_; }
 
  private:
   struct Contribution {
     std::uint64_t node;  // fluid node receiving the force
     std::uint64_t slot;  // 64 m + k: marker m, stencil entry k
   };
+  ibm::FixedScale scale_of(const std::vector<Vec3>& X, const std::vector<Vec3>& F);
   Grid g_;
+  ibm::FixedScale scale_;
+  std::vector<int> bin_markers_;     // per marker bin: markers in it (zero between calls)
   std::vector<Contribution> c_;
   std::vector<double> D_;            // weight per slot
   std::vector<std::size_t> touched_; // ascending

@@ -1,7 +1,9 @@
 // Whole coupled runs on both backends (issue 7, item 2): the single-capsule Taylor-deformation
 // scene and a single-RBC SAOS scene (viscosity contrast, bending, oscillating walls) through the
-// run contract, at least 2,000 steps each. Verification build: timeseries.csv identical byte for
-// byte. Fast build: the largest relative difference of taylor_D and mu_sp is printed and bounded.
+// run contract, at least 2,000 steps each, with each of the three GPU spreadings (gpu.spreading:
+// all add in fixed point). Verification build: timeseries.csv identical byte for byte to the
+// reference's. Fast build: the largest relative difference of taylor_D and mu_sp is printed and
+// bounded, and the three spreadings give one timeseries.csv byte for byte.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -65,11 +67,8 @@ struct Run {
   long long steps;
 };
 
-Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir,
-        bool atomic = false) {
-  // atomic: through the scene key gpu.spreading (docs/scenes.md), as `rbcrheo run --set` would.
-  const auto s = scene::load_scene_text(text, "coupled",
-                                        atomic ? sets + std::vector<std::string>{"gpu.spreading=atomic"} : sets);
+Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir) {
+  const auto s = scene::load_scene_text(text, "coupled", sets);
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
   std::unique_ptr<run::CellStages> cells;
@@ -121,28 +120,32 @@ void max_rel_differences(const std::string& csv_a, const std::string& csv_b, dou
 
 void compare_runs(const char* text, const std::string& name, const std::vector<std::string>& sets = {}) {
   const std::string base = testing::TempDir() + "gpu_coupled_" + name;
-  const Run ref = run(text, sets, false, base + "_ref"), dev = run(text, sets, true, base + "_gpu");
+  const Run ref = run(text, sets, false, base + "_ref");
   ASSERT_GE(ref.steps, 2000) << name;
-  ASSERT_EQ(ref.steps, dev.steps) << name;
-  if (kExact) {
-    EXPECT_EQ(dev.csv, ref.csv) << name << ": GPU and reference time series differ";
-    std::printf("[coupled, verification build] %s: %lld steps, timeseries.csv identical: %s\n", name.c_str(),
-                ref.steps, dev.csv == ref.csv ? "yes" : "NO");
-    return;
-  }
-  // Fast build: gather spreading, then atomic spreading (issue 7: its effect over a full run).
-  for (const bool atomic : {false, true}) {
-    const Run d = atomic ? run(text, sets, true, base + "_gpu_atomic", true) : dev;
+  std::string first_gpu;
+  // The spreading through the scene key gpu.spreading (docs/scenes.md), as `rbcrheo run --set` would.
+  for (const std::string spreading : {"gather", "atomic", "tiled"}) {
+    const Run dev = run(text, sets + std::vector<std::string>{"gpu.spreading=" + spreading}, true,
+                        base + "_gpu_" + spreading);
+    ASSERT_EQ(ref.steps, dev.steps) << name;
+    if (kExact) {
+      EXPECT_EQ(dev.csv, ref.csv) << name << ", " << spreading << ": GPU and reference time series differ";
+      std::printf("[coupled, verification build] %s, %s spreading: %lld steps, timeseries.csv identical: %s\n",
+                  name.c_str(), spreading.c_str(), ref.steps, dev.csv == ref.csv ? "yes" : "NO");
+      continue;
+    }
     double dD, dmu;
-    max_rel_differences(d.csv, ref.csv, dD, dmu);
-    std::printf("[coupled, fast build%s] %s: %lld steps, max rel difference taylor_D %.3e, mu_sp %.3e\n",
-                atomic ? ", atomic spreading" : "", name.c_str(), ref.steps, dD, dmu);
-    // FMA contraction (and, with atomics, the order of the additions at a node) changes each
-    // rounding by <= 0.5 ulp; the coupled dynamics is dissipative and smooth over these 2,000
-    // steps, so differences stay near 1e-13; 1e-8 is far below the discretisation error of D
-    // (several percent at a0 = 4, docs/accuracy.md).
-    EXPECT_LE(dD, 1e-8) << (atomic ? "atomic" : "gather");
-    EXPECT_LE(dmu, 1e-8) << (atomic ? "atomic" : "gather");
+    max_rel_differences(dev.csv, ref.csv, dD, dmu);
+    std::printf("[coupled, fast build] %s, %s spreading: %lld steps, max rel difference taylor_D %.3e, mu_sp %.3e\n",
+                name.c_str(), spreading.c_str(), ref.steps, dD, dmu);
+    // FMA contraction changes each rounding by <= 0.5 ulp; the coupled dynamics is dissipative
+    // and smooth over these 2,000 steps, so differences stay near 1e-13; 1e-8 is far below the
+    // discretisation error of D (several percent at a0 = 4, docs/accuracy.md).
+    EXPECT_LE(dD, 1e-8) << spreading;
+    EXPECT_LE(dmu, 1e-8) << spreading;
+    // The three spreadings run the same device arithmetic and exact integer sums.
+    if (first_gpu.empty()) first_gpu = dev.csv;
+    else EXPECT_EQ(dev.csv, first_gpu) << name << ": " << spreading << " differs from gather on the GPU";
   }
 }
 

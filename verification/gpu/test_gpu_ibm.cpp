@@ -2,8 +2,9 @@
 // spreading (incl. Clear::touched over several calls), Euler and RK4 marker updates, on awkward
 // grids (not multiples of any block; nz = 3 < 4 wraps one marker's stencil onto itself) with
 // 1, 7 and 1001 markers in the bulk, on and one spacing beyond both walls, one spacing inside
-// them, and far across the periodic seams (unwrapped x, z). The atomic fast path is measured
-// against the gather. Verification build (RBC_VERIFY): 0 ULP required; fast build: bounded.
+// them, and far across the periodic seams (unwrapped x, z). The three spreadings (sorted gather,
+// integer atomics, tiles) add in fixed point: the same bits as each other in every build.
+// Verification build (RBC_VERIFY): 0 ULP against the reference required; fast build: bounded.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "core/ibm/interpolate_velocity.hpp"
 #include "gpu/device_buffer.hpp"
+#include "gpu/device_fixed_scale.hpp"
 #include "gpu/gpu_ibm.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "reference/ibm_interpolation.hpp"
@@ -36,10 +38,6 @@ namespace {
 // interpolation; a few hundred for a spread node in the dense cases), far below 1e-12 of the
 // largest value for the fields used here (no catastrophic cancellation at the largest node).
 constexpr double kFastRelTol = 1e-12;
-// Atomic spreading: the same products, added in the hardware's order. Reordering a sum of n
-// terms changes it by <= 2 (n - 1) eps sum|terms|; relative to max|f| that stays < 1e-13 even
-// for ~600 terms per node; 1e-12 is a loose bound for the order effect alone.
-constexpr double kAtomicRelTol = 1e-12;
 
 const Grid kGrids[] = {{17, 11, 13}, {5, 7, 3}, {33, 9, 6}, {4, 4, 4}};
 const int kCounts[] = {1, 7, 1001};
@@ -243,8 +241,8 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
 }
 
 // Device API with Clear::touched over several calls: markers move, their number changes (also
-// to 0), one call in between takes the atomic path. After every call the field equals a fresh
-// full-clear spread of the same markers (the GPU's own: bitwise in every build; the
+// to 0), some calls take the atomic path. After every call the field equals a fresh
+// full-clear gather spread of the same markers (the GPU's own: bitwise in every build; the
 // reference's: 0 ULP in the verification build), and nothing outside the field is written.
 // The field starts as garbage: the first call must clear everything.
 TEST(GpuIbm, ClearTouchedOverMovingMarkersEqualsFreshSpread) {
@@ -281,12 +279,8 @@ TEST(GpuIbm, ClearTouchedOverMovingMarkersEqualsFreshSpread) {
     reference::spread_forces(g, X, F, fr);
     const std::string what = "call " + std::to_string(step) + (c.atomic ? " (atomic)" : " (gather)") +
                              ", M = " + std::to_string(c.M);
-    if (c.atomic) {
-      EXPECT_LE(test::compare(f, ff).max_rel, kAtomicRelTol) << what;
-    } else {
-      EXPECT_EQ(test::compare(f, ff).max_ulp, 0u) << what << " vs fresh GPU spread";
-      expect_agree(test::compare(f, fr), what + " vs reference");
-    }
+    EXPECT_EQ(test::compare(f, ff).max_ulp, 0u) << what << " vs fresh GPU spread";
+    expect_agree(test::compare(f, fr), what + " vs reference");
     if (c.M == 0) {
       EXPECT_EQ(f, std::vector<double>(3 * N, 0.0)) << what;
     }
@@ -294,24 +288,30 @@ TEST(GpuIbm, ClearTouchedOverMovingMarkersEqualsFreshSpread) {
   }
 }
 
-// The tiled gather (gpu/gpu_tiled_spreading.hpp) against the reference, on the same grids and
-// placements, plus 5,000 markers in the small grids (far more than kPassSlots entries per node:
-// many summation passes), then over moving markers on one device field (the zeroing of the
-// previous call's tiles, and M = 0).
+// The tiled spreading (gpu/gpu_tiled_spreading.hpp) against the reference and the GPU's gather,
+// on the same grids and placements, plus 5,000 markers in the small grids (many per bin: a
+// large fixed-point reach bound), then over moving markers on one device field (the zeroing of
+// the previous call's tiles, and M = 0), and a 70 x 40 x 60 grid (several tiles per axis,
+// partial tiles, runs split at the seams).
 TEST(GpuIbm, TiledSpreadingEqualsReference) {
   RBC_REQUIRE_GPU();
   Worst w;
-  for (const Grid& g : kGrids)
+  std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
+  grids.push_back({70, 40, 60});
+  for (const Grid& g : grids)
     for (int M : {1, 7, 1001, 5000}) {
       gpu::GpuTiledSpreader tiled(g);
+      gpu::GpuImmersedBoundary ib(g);
       const auto X = markers(g, M, 21u + M);
       const auto F = random_vectors(X.size(), 1.0, 22u + M);
-      std::vector<double> fr, ft;
+      std::vector<double> fr, ft, fg;
       reference::spread_forces(g, X, F, fr);
       tiled.spread_forces(X, F, ft);
+      ib.spread_forces(X, F, fg);
       const auto d = test::compare(ft, fr);
       w.add(d);
       expect_agree(d, "tiled spreading " + label(g, M));
+      EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << label(g, M);
     }
   const Grid g{17, 11, 13};
   gpu::GpuTiledSpreader tiled(g);
@@ -339,9 +339,10 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
               static_cast<unsigned long long>(w.ulp), w.rel);
 }
 
-// The atomic fast path against the gather: only the order of the additions differs (and, in
-// the fast build, which products the compiler fused into the sum). Measured and printed.
-TEST(GpuIbm, AtomicSpreadDeviationIsSummationOrderOnly) {
+// The atomic path against the gather: integer atomics add the same fixed-point contributions
+// in the hardware's order, which exact sums do not see: 0 ULP in every build. And the device's
+// fixed-point scale is the reference's (maxima and counts), also for a non-finite force.
+TEST(GpuIbm, AtomicSpreadEqualsGatherBitForBitAndScaleEqualsReference) {
   RBC_REQUIRE_GPU();
   for (const Grid& g : kGrids) {
     gpu::GpuImmersedBoundary ib(g);
@@ -349,15 +350,26 @@ TEST(GpuIbm, AtomicSpreadDeviationIsSummationOrderOnly) {
     const auto F = random_vectors(X.size(), 1.0, 62);
     std::vector<double> fg, fa;
     ib.spread_forces(X, F, fg);
-    const double per_node =
-        64.0 * static_cast<double>(X.size()) / static_cast<double>(ib.touched_nodes().size());
     ib.spread_forces_atomic(X, F, fa);
     const auto d = test::compare(fa, fg);
-    std::printf("  [%s] atomic vs gather, %s (%.0f contributions per touched node): max rel %.3e, "
-                "max %llu ULP, %zu of %zu values differ\n",
-                gpu::build_policy().c_str(), label(g, X.size()).c_str(), per_node, d.max_rel,
-                static_cast<unsigned long long>(d.max_ulp), d.differing, fg.size());
-    EXPECT_LE(d.max_rel, kAtomicRelTol) << label(g, X.size());
+    std::printf("  [%s] atomic vs gather, %s: max %llu ULP, %zu of %zu values differ\n", gpu::build_policy().c_str(),
+                label(g, X.size()).c_str(), static_cast<unsigned long long>(d.max_ulp), d.differing, fg.size());
+    EXPECT_EQ(d.max_ulp, 0u) << label(g, X.size());
+    for (const double bad : {1.0, static_cast<double>(NAN), HUGE_VAL}) {
+      std::vector<Vec3> Fb = F;
+      Fb[X.size() / 2].y *= bad;
+      reference::ForceSpreader sp(g);
+      std::vector<double> fr(3 * g.nodes());
+      sp.spread(X, Fb, fr);
+      gpu::DeviceFixedScale scale(g);
+      gpu::DeviceBuffer<Vec3> dX, dF;
+      dX.upload(X);
+      dF.upload(Fb);
+      scale.compute(dX.data(), dF.data(), static_cast<int>(X.size()));
+      const ibm::FixedScale s = scale.download();
+      EXPECT_EQ(s.finite, sp.last_scale().finite) << label(g, X.size()) << ", factor " << bad;
+      if (s.finite) EXPECT_EQ(s.e, sp.last_scale().e) << label(g, X.size());
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/ibm/delta_cosine4.hpp"
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_node_update.hpp"
@@ -53,7 +54,8 @@ Sums field_sums(const Grid& g, const std::vector<double>& f, Vec3 centre) {
 
 // Sum of the field = sum of F_m. Per marker the weights sum to 1 within 4 eps
 // (test_delta_cosine4), the 3-factor products add <= 16 eps per weight relative, and each node
-// sum adds (contributions - 1) eps of its terms: bound 64 eps sum|F_m| (measured far below).
+// sum adds at most 2^-(e+1) per contribution (fixed point, core/ibm/fixed_point_force.hpp) and
+// eps of its value on the way back: bound 64 eps sum|F_m| + 64 M 2^-(e+1) (measured far below).
 TEST(IbmSpreading, TotalForceConserved) {
   const Grid g{13, 10, 11};
   struct Case { const char* name; Vec3 lo, hi; };
@@ -64,8 +66,10 @@ TEST(IbmSpreading, TotalForceConserved) {
   for (const Case& c : cases) {
     const auto X = test::random_markers(500, c.lo, c.hi, 21);
     const auto F = test::random_markers(500, {-1, -1, -1}, {1, 1, 1}, 22);
-    std::vector<double> f;
-    reference::spread_forces(g, X, F, f);
+    reference::ForceSpreader sp(g);
+    std::vector<double> f(3 * g.nodes());
+    sp.spread(X, F, f);
+    const double fixed = 64.0 * X.size() * std::ldexp(0.5, -sp.last_scale().e);
     long double tot[3] = {0, 0, 0}, absF = 0;
     for (const Vec3& p : F) {
       tot[0] += p.x; tot[1] += p.y; tot[2] += p.z;
@@ -75,8 +79,8 @@ TEST(IbmSpreading, TotalForceConserved) {
     double err = 0;
     for (int a = 0; a < 3; ++a) err = std::fmax(err, static_cast<double>(std::fabs(s.f[a] - tot[a])));
     std::printf("[ibm] total force, %-13s: |sum f - sum F| = %.2e (sum|F| = %.0f, tol %.1e)\n", c.name, err,
-                static_cast<double>(absF), 64 * kEps * static_cast<double>(absF));
-    EXPECT_LE(err, 64 * kEps * static_cast<double>(absF)) << c.name;
+                static_cast<double>(absF), 64 * kEps * static_cast<double>(absF) + fixed);
+    EXPECT_LE(err, 64 * kEps * static_cast<double>(absF) + fixed) << c.name;
   }
 }
 
@@ -198,28 +202,32 @@ TEST(IbmSpreading, ClearTouchedEqualsClearAll) {
   }
 }
 
-// The gather order is the serial scatter order: a plain loop over markers m and stencil
-// entries k, adding D F_m to its node as it goes, sums each node's terms in ascending 64 m + k,
-// which is the order the spreader promises. So the two must agree bit for bit (no tolerance:
-// same IEEE operations in the same order), including nodes hit twice through the wall mirror.
-TEST(IbmSpreading, GatherEqualsSerialScatterBitForBit) {
+// Fixed point makes the order irrelevant: a plain serial scatter over the markers in DESCENDING
+// m, adding each entry's quantized contribution to its node as it goes (the opposite of the
+// gather's ascending slots), gives the gather's field bit for bit, including nodes hit twice
+// through the wall mirror. With double sums the two orders would differ in the last bits.
+TEST(IbmSpreading, GatherEqualsReverseSerialScatterBitForBit) {
   const Grid g{12, 9, 10};
   const auto X = test::random_markers(400, {-6, -1, -6}, {18, 10, 16}, 91);
   const auto F = test::random_markers(400, {-1, -1, -1}, {1, 1, 1}, 92);
   const std::size_t N = g.nodes();
-  std::vector<double> serial(3 * N, 0.0);
-  for (std::size_t m = 0; m < X.size(); ++m) {
+  reference::ForceSpreader sp(g);
+  std::vector<double> gathered(3 * N);
+  sp.spread(X, F, gathered);
+  const ibm::FixedScale sc = sp.last_scale();
+  std::vector<ibm::FixedForce> acc(N);
+  for (std::size_t m = X.size(); m-- > 0;) {
     const ibm::MarkerStencil st = ibm::marker_stencil(X[m]);
-    for (int k = 0; k < ibm::kStencilNodes; ++k) {
+    for (int k = ibm::kStencilNodes - 1; k >= 0; --k) {
       const ibm::StencilNode e = ibm::stencil_node(st, g, k);
-      serial[e.node] += e.D * F[m].x;
-      serial[N + e.node] += e.D * F[m].y;
-      serial[2 * N + e.node] += e.D * F[m].z;
+      ibm::add_fixed(acc[e.node], ibm::quantized_contribution(e.D, F[m], sc));
     }
   }
-  std::vector<double> gathered;
-  reference::spread_forces(g, X, F, gathered);
-  ASSERT_EQ(gathered.size(), serial.size());
+  std::vector<double> serial(3 * N, 0.0);
+  for (std::size_t n : sp.touched_nodes()) {
+    const Vec3 f = ibm::dequantize(acc[n], sc);
+    serial[n] = f.x, serial[N + n] = f.y, serial[2 * N + n] = f.z;
+  }
   for (std::size_t i = 0; i < serial.size(); ++i) ASSERT_EQ(gathered[i], serial[i]) << "entry " << i;
 }
 

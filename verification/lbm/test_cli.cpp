@@ -51,16 +51,10 @@ TEST(Cli, BadSceneExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir));
   EXPECT_EQ(run("info default --set domain.a0_nodes=1", &out), 2);
   EXPECT_NE(out.find("integer in [2, 64]"), std::string::npos) << out;
-  // gpu.spreading: a value outside the choices, and atomic on the reference backend (the default
-  // scene has one cell), are refused before anything is written.
+  // gpu.spreading: a value outside the choices is refused before anything is written.
   EXPECT_EQ(run("run default --set gpu.spreading=\\\"scatter\\\" --out " + dir.string(), &out), 2);
   EXPECT_NE(out.find("gpu.spreading"), std::string::npos) << out;
-  EXPECT_NE(out.find("gather, atomic"), std::string::npos) << out;
-  EXPECT_EQ(run("run default --set gpu.spreading=\\\"atomic\\\" --backend reference --out " + dir.string(), &out),
-            2);
-  EXPECT_NE(out.find("gpu.spreading = \"atomic\": the reference backend spreads by the fixed-order gather only"),
-            std::string::npos)
-      << out;
+  EXPECT_NE(out.find("gather, atomic, tiled"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir));
 }
 

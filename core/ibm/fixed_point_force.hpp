@@ -1,0 +1,102 @@
+#pragma once
+// Spreading in 64-bit fixed point (eq. delta_f, f(x_n) = sum_m F_m D(x_n - X_m); decision 38).
+// Each contribution D F_m,a is rounded once to an integer multiple of 2^-e; a node's force is
+// the integer sum of its contributions, converted back once. Integer addition is exact and
+// associative (mod 2^64), so every traversal gives the same bits: the reference's gather, GPU
+// atomics, shared-memory tiles, any thread count. The idea is AMBER's SPFP force accumulation
+// (Le Grand, Goetz & Walker 2013, Comput. Phys. Commun. 184, 374).
+//
+// Scale (fixed_scale): B = Fmax W with Fmax = max |F_m,a| and W a bound on the total weight of
+// the markers that reach one node (reach_bound, core/ibm/marker_bins.hpp); e is the largest
+// integer with 2^e B < 2^62. A node's exact sum is then below 2^62 in magnitude, and its
+// rounded sum below 2^62 + (its contributions) / 2 < 2^63: no overflow, even in a pile-up.
+// Error: each contribution moves by at most 2^-(e+1) <= B 2^-63, the conversion back rounds
+// once (relative 2^-53). W is about 100 in a dense suspension: about 1e-17 Fmax per
+// contribution, the size of a double sum's rounding.
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "core/platform.hpp"
+#include "core/vec3.hpp"
+
+namespace rbc::ibm {
+
+struct FixedScale {
+  int e = 0;           // contributions in units of 2^-e
+  bool finite = true;  // false when some F is inf or NaN: the spread field is NaN there
+};
+
+// e = 62 - x for Fmax W = f 2^x, f in [0.5, 1) (so 2^e Fmax W < 2^62); Fmax W = 0 gives e = 62.
+RBC_HD_INLINE FixedScale fixed_scale(double Fmax, double W) {
+  FixedScale s;
+  if (!(Fmax <= DBL_MAX)) {  // inf or NaN
+    s.finite = false;
+    return s;
+  }
+  int x = 0;
+  (void)frexp(Fmax * W, &x);
+  s.e = 62 - x;
+  return s;
+}
+
+// round(v 2^e) to the nearest integer (ties to even), as the two's-complement bits.
+RBC_HD_INLINE double quiet_nan() {
+#if defined(__CUDA_ARCH__)
+  return __longlong_as_double(0x7ff8000000000000LL);
+#else
+  return std::numeric_limits<double>::quiet_NaN();
+#endif
+}
+
+RBC_HD_INLINE std::uint64_t quantize(double v, const FixedScale& s) {
+  if (!s.finite) return 0;
+#if defined(__CUDA_ARCH__)
+  return static_cast<std::uint64_t>(__double2ll_rn(ldexp(v, s.e)));
+#else
+  return static_cast<std::uint64_t>(std::llrint(std::ldexp(v, s.e)));
+#endif
+}
+
+// The double nearest the integer sum q (two's-complement bits), times 2^-e.
+RBC_HD_INLINE double dequantize(std::uint64_t q, const FixedScale& s) {
+  if (!s.finite) return quiet_nan();
+  const std::int64_t i = static_cast<std::int64_t>(q);  // modular (two's complement)
+#if defined(__CUDA_ARCH__)
+  return ldexp(__ll2double_rn(i), -s.e);
+#else
+  return std::ldexp(static_cast<double>(i), -s.e);
+#endif
+}
+
+// One contribution D F_m (eq. delta_f) in fixed point: q_a = round(2^e (D F_m,a)).
+struct FixedForce {
+  std::uint64_t x = 0, y = 0, z = 0;
+};
+
+RBC_HD_INLINE FixedForce quantized_contribution(double D, Vec3 Fm, const FixedScale& s) {
+  return {quantize(D * Fm.x, s), quantize(D * Fm.y, s), quantize(D * Fm.z, s)};
+}
+
+RBC_HD_INLINE void add_fixed(FixedForce& acc, const FixedForce& q) {
+  acc.x += q.x;  // unsigned: wraps mod 2^64, exact for the bounded sums above
+  acc.y += q.y;
+  acc.z += q.z;
+}
+
+RBC_HD_INLINE Vec3 dequantize(const FixedForce& q, const FixedScale& s) {
+  return {dequantize(q.x, s), dequantize(q.y, s), dequantize(q.z, s)};
+}
+
+// |F_m|_inf = max_a |F_m,a|, NaN if a component is NaN. The scale takes the maximum over the
+// markers (any order gives the same value); an inf or NaN makes it non-finite (fixed_scale).
+RBC_HD_INLINE double max_abs_component(Vec3 F) {
+  const double ax = fabs(F.x), ay = fabs(F.y), az = fabs(F.z);
+  if (ax != ax) return ax;  // fmax would drop a NaN
+  if (ay != ay) return ay;
+  if (az != az) return az;
+  return fmax(ax, fmax(ay, az));
+}
+
+}  // namespace rbc::ibm

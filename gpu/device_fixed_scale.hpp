@@ -1,0 +1,30 @@
+#pragma once
+// The fixed-point scale of one spreading call on the device (core/ibm/fixed_point_force.hpp):
+// max |F_m,a| and the most markers in one bin (core/ibm/marker_bins.hpp), reduced with integer
+// atomics (maxima and counts: order-free), then fixed_scale in one thread. The same value as
+// reference::ForceSpreader's; it stays on the device (no host synchronisation).
+#include <cstddef>
+
+#include "core/ibm/fixed_point_force.hpp"
+#include "core/lbm/grid.hpp"
+#include "core/vec3.hpp"
+#include "gpu/device_buffer.hpp"
+
+namespace rbc::gpu {
+
+class DeviceFixedScale {
+ public:
+  explicit DeviceFixedScale(const Grid& g);
+  // Queue the scale of markers d_X with forces d_F (device pointers, M >= 0).
+  void compute(const Vec3* d_X, const Vec3* d_F, int M);
+  const ibm::FixedScale* device() const { return scale_.data(); }
+  ibm::FixedScale download() const;  // synchronises (tests)
+
+ private:
+  Grid g_;
+  DeviceBuffer<int> bin_markers_;            // per bin; zero between calls
+  DeviceBuffer<unsigned long long> most_;    // [0]: most markers in a bin, [1]: bits of Fmax
+  DeviceBuffer<ibm::FixedScale> scale_;
+};
+
+}  // namespace rbc::gpu

@@ -1,0 +1,156 @@
+// Fixed-point spreading (core/ibm/fixed_point_force.hpp, decision 38): the scale's headroom,
+// exact order-free sums, the error bound of the spread field against an exact sum, the
+// worst-case pile-up of markers, and non-finite forces.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "core/ibm/fixed_point_force.hpp"
+#include "core/ibm/marker_bins.hpp"
+#include "core/ibm/marker_stencil.hpp"
+#include "reference/ibm_spreading.hpp"
+#include "verification/ibm/ibm_test_util.hpp"
+
+using namespace rbc;
+using namespace rbc::ibm;
+
+namespace {
+
+// Exact per-node sums of the double products D F_m,a (long double: 64-bit mantissa; the test's
+// own rounding is counted in the bound below), and the number of contributions per node.
+struct Exact {
+  std::vector<long double> f;
+  std::vector<int> count;
+};
+
+Exact exact_spread(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F) {
+  const std::size_t N = g.nodes();
+  Exact e{std::vector<long double>(3 * N, 0.0L), std::vector<int>(N, 0)};
+  for (std::size_t m = 0; m < X.size(); ++m) {
+    const MarkerStencil st = marker_stencil(X[m]);
+    for (int k = 0; k < kStencilNodes; ++k) {
+      const StencilNode s = stencil_node(st, g, k);
+      e.f[s.node] += s.D * F[m].x;
+      e.f[N + s.node] += s.D * F[m].y;
+      e.f[2 * N + s.node] += s.D * F[m].z;
+      e.count[s.node] += 1;
+    }
+  }
+  return e;
+}
+
+// Per node: |f - exact| <= c 2^-(e+1) (one rounding per contribution) + |exact| 2^-53 (the
+// conversion back) + c Fmax 2^-63 (the long double sum's own rounding). Returns the largest
+// error over Fmax.
+double check_against_exact(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F, double Fmax) {
+  reference::ForceSpreader sp(g);
+  std::vector<double> f(3 * g.nodes());
+  sp.spread(X, F, f);
+  const Exact e = exact_spread(g, X, F);
+  const double q = std::ldexp(0.5, -sp.last_scale().e);
+  const std::size_t N = g.nodes();
+  double worst = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const int c = e.count[i % N];
+    const double err = static_cast<double>(std::fabs(static_cast<long double>(f[i]) - e.f[i]));
+    const double bound = c * q + std::fabs(static_cast<double>(e.f[i])) * std::ldexp(1.0, -53) + c * Fmax * std::ldexp(1.0, -63);
+    EXPECT_LE(err, bound) << "entry " << i;
+    worst = std::max(worst, err / Fmax);
+  }
+  return worst;
+}
+
+}  // namespace
+
+// The scale is the largest e with 2^e Fmax W < 2^62 (the headroom of the header comment).
+TEST(FixedPoint, ScaleIsTheLargestWithHeadroom) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> U(-300, 300);
+  for (int i = 0; i < 2000; ++i) {
+    const double Fmax = std::pow(10.0, U(rng)), C = 1 + (i % 977);
+    const FixedScale s = fixed_scale(Fmax, C);
+    ASSERT_TRUE(s.finite);
+    ASSERT_LT(std::ldexp(Fmax * C, s.e), 0x1p62) << Fmax << " " << C;
+    ASSERT_GE(std::ldexp(Fmax * C, s.e + 1), 0x1p62) << Fmax << " " << C;
+  }
+  EXPECT_EQ(fixed_scale(0.0, 5).e, 62);
+  EXPECT_FALSE(fixed_scale(HUGE_VAL, 1).finite);
+  EXPECT_FALSE(fixed_scale(std::nan(""), 1).finite);
+}
+
+// Integer sums are exact: any order of the same contributions gives the same bits.
+TEST(FixedPoint, SumsAreOrderFree) {
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> v(5000);
+  for (double& a : v) a = U(rng) * std::pow(10.0, 6 * U(rng));
+  double Fmax = 0;
+  for (double a : v) Fmax = std::max(Fmax, std::fabs(a));
+  const FixedScale s = fixed_scale(Fmax, static_cast<double>(v.size()));
+  auto sum = [&s](const std::vector<double>& w) {
+    std::uint64_t t = 0;
+    for (double a : w) t += quantize(a, s);
+    return dequantize(t, s);
+  };
+  const double forward = sum(v);
+  std::vector<double> w = v;
+  std::reverse(w.begin(), w.end());
+  EXPECT_EQ(sum(w), forward);
+  for (int k = 0; k < 5; ++k) {
+    std::shuffle(w.begin(), w.end(), rng);
+    EXPECT_EQ(sum(w), forward);
+  }
+  // Double sums of the same values differ with the order (so the test can tell).
+  double d1 = 0, d2 = 0;
+  for (double a : v) d1 += a;
+  for (double a : w) d2 += a;
+  std::printf("[fixed] 5000 terms: fixed-point sum %.17g in every order; double sums %.17g, %.17g\n", forward, d1, d2);
+}
+
+// The spread field against exact sums, within the bound per node (bulk, walls and seams), and
+// the error in units of Fmax (a double sum of ~15 terms of size ~0.1 Fmax rounds by ~1e-17 Fmax).
+TEST(FixedPoint, SpreadFieldWithinBoundOfExactSum) {
+  const Grid g{13, 10, 11};
+  const auto X = test::random_markers(2000, {-20, -1, -20}, {33, 11, 31}, 31);
+  const auto F = test::random_markers(2000, {-1, -1, -1}, {1, 1, 1}, 32);
+  double Fmax = 0;
+  for (const Vec3& f : F) Fmax = std::max(Fmax, max_abs_component(f));
+  const double worst = check_against_exact(g, X, F, Fmax);
+  std::printf("[fixed] 2000 markers on 13x10x11: max |f - exact| = %.2e Fmax\n", worst);
+  EXPECT_LT(worst, 1e-14);  // far above what the bound allows here; guards the scale's choice
+}
+
+// Worst case for the headroom: 1000 markers at one point with equal forces of size Fmax, so
+// every node sum is 1000 D Fmax, as large as the bound allows; no overflow, same bound.
+TEST(FixedPoint, PileUpAtOnePointStaysWithinBound) {
+  const Grid g{8, 8, 8};
+  for (double Fm : {1.0, 3.7e-9, 2.5e7}) {
+    const std::vector<Vec3> X(1000, Vec3{4.3, 3.9, 4.6});
+    const std::vector<Vec3> F(1000, Vec3{Fm, -Fm, Fm});
+    check_against_exact(g, X, F, Fm);
+  }
+}
+
+// A NaN or inf force makes the whole call non-finite: every touched node is NaN, the others 0.
+TEST(FixedPoint, NonFiniteForceGivesNaNAtTouchedNodes) {
+  const Grid g{9, 8, 9};
+  const std::vector<Vec3> X = {{2.2, 3.1, 2.7}, {6.6, 4.4, 6.1}};
+  for (double bad : {std::nan(""), HUGE_VAL}) {
+    const std::vector<Vec3> F = {{1, 0, 0}, {0, bad, 0}};
+    reference::ForceSpreader sp(g);
+    std::vector<double> f(3 * g.nodes());
+    sp.spread(X, F, f);
+    EXPECT_FALSE(sp.last_scale().finite);
+    std::vector<char> touched(g.nodes(), 0);
+    for (std::size_t n : sp.touched_nodes()) touched[n] = 1;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (touched[i % g.nodes()]) EXPECT_TRUE(std::isnan(f[i])) << i;
+      else EXPECT_EQ(f[i], 0.0) << i;
+    }
+  }
+}

@@ -1,0 +1,183 @@
+// The logic of the tiled spreading (core/ibm/tiled_scatter.hpp, used by
+// gpu/gpu_tiled_spreading.cu) run on the host: markers binned by their stencil's first node,
+// every active tile adding its candidates' entries into a fixed-point accumulator of its own.
+// It must give reference::spread_forces bit for bit (integer sums: exact, any order), and the
+// candidate runs must visit every marker reaching a tile exactly once. Grids with partial tiles,
+// x and z shorter than a tile's reach (1 .. 11 nodes: one run covering the axis) and longer
+// (two runs across the seam), markers at and beyond both walls and far across the seams.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "core/ibm/fixed_point_force.hpp"
+#include "core/ibm/tiled_scatter.hpp"
+#include "reference/ibm_spreading.hpp"
+
+using namespace rbc;
+using namespace rbc::ibm;
+
+namespace {
+
+std::vector<Vec3> markers(const Grid& g, int M, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double nx = g.nx, ny = g.ny, nz = g.nz;
+  std::vector<Vec3> X;
+  for (int m = 0; m < M; ++m) {
+    const double a = U(rng), b = U(rng), c = U(rng);
+    switch (m % 4) {
+      case 0: X.push_back({nx * a, 2 + (ny - 4) * b, nz * c}); break;             // bulk
+      case 1: X.push_back({nx * a, -1 + 2.5 * b, nz * c}); break;                 // Y in [-1, 1.5)
+      case 2: X.push_back({nx * a, ny + 1 - 2.5 * b, nz * c}); break;             // Y in (ny-1.5, ny+1]
+      default: X.push_back({(7 * a - 3) * nx, ny * b, (7 * c - 3) * nz}); break;  // far across the seams
+    }
+  }
+  return X;
+}
+
+// Markers in bin order, as the device's count, scan and placement give them; within a bin in
+// DESCENDING m (the device's order within a bin is the atomics' arrival order: any order must do).
+struct Bins {
+  std::vector<TileStencil> st;
+  std::vector<int> sorted, start;  // start: nbins + 1 (exclusive prefix of the bin counts)
+};
+
+Bins make_bins(const Grid& g, const std::vector<Vec3>& X) {
+  Bins b;
+  std::vector<std::size_t> key(X.size());
+  b.start.assign(bin_count(g) + 1, 0);
+  for (std::size_t m = 0; m < X.size(); ++m) {
+    const MarkerStencil ms = marker_stencil(X[m]);
+    b.st.push_back(tile_stencil(ms, g));
+    key[m] = stencil_bin(ms, g);
+    b.start[key[m] + 1] += 1;
+    b.sorted.push_back(static_cast<int>(m));
+  }
+  for (std::size_t i = 1; i < b.start.size(); ++i) b.start[i] += b.start[i - 1];
+  std::sort(b.sorted.begin(), b.sorted.end(), [&key](int a, int c) { return key[a] != key[c] ? key[a] < key[c] : a > c; });
+  return b;
+}
+
+// visit(m) for each candidate of the tile, through its segments.
+template <class Visit>
+void for_each_candidate(const Grid& g, const Bins& b, const TileBox& box, Visit visit) {
+  const TileCandidates c = tile_candidates(box, g);
+  ASSERT_LE(c.segments(), kMaxSegments);
+  for (int s = 0; s < c.segments(); ++s) {
+    std::size_t fb, lb;
+    candidate_segment(c, g, s, fb, lb);
+    ASSERT_LE(fb, lb);
+    for (int i = b.start[fb]; i < b.start[lb + 1]; ++i) visit(b.sorted[i]);
+  }
+}
+
+// The device's tile_scatter, tile by tile, with the reference's fixed-point scale.
+std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
+                                 const FixedScale& sc) {
+  const Bins b = make_bins(g, X);
+  const TileGrid t = tile_grid(g);
+  std::vector<char> active(t.count(), 0);
+  for (const TileStencil& s : b.st) for_each_touched_tile(s, g, t, [&active](int tile) { active[tile] = 1; });
+  const std::size_t N = g.nodes();
+  std::vector<double> field(3 * N, 0.0);
+  for (int tile = 0; tile < t.count(); ++tile) {
+    if (!active[tile]) continue;
+    const TileBox box = tile_box(t, g, tile);
+    std::vector<FixedForce> acc(kTileNodes);
+    for_each_candidate(g, b, box, [&](int m) {
+      const TileRowMasks r = tile_row_masks(b.st[m], g, box);
+      for_each_entry_in_tile(b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
+    });
+    for (int l = 0; l < kTileNodes; ++l) {
+      const int x = box.x0 + l % kTileEdge, y = box.y0 + l / kTileEdge % kTileEdge, z = box.z0 + l / (kTileEdge * kTileEdge);
+      if (x >= box.x1 || y >= box.y1 || z >= box.z1) continue;
+      const Vec3 f = dequantize(acc[l], sc);
+      const std::size_t n = g.index(x, y, z);
+      field[n] = f.x, field[N + n] = f.y, field[2 * N + n] = f.z;
+    }
+  }
+  return field;
+}
+
+const Grid kGrids[] = {{17, 11, 13}, {5, 7, 3}, {33, 9, 6}, {4, 4, 4}, {10, 10, 10}, {20, 19, 23},
+                       {9, 6, 7},    {2, 5, 1}, {3, 4, 5},  {1, 6, 2}, {12, 17, 12}};
+
+}  // namespace
+
+TEST(TiledScatter, HostLogicEqualsReferenceSpreadingBitForBit) {
+  for (const Grid& g : kGrids)
+    for (int M : {1, 7, 301}) {
+      const std::vector<Vec3> X = markers(g, M, 3u + M);
+      std::vector<Vec3> F(X.size());
+      std::mt19937_64 rng(9u + M);
+      std::uniform_real_distribution<double> U(-1, 1);
+      for (Vec3& f : F) f = {U(rng), U(rng), U(rng)};
+      reference::ForceSpreader sp(g);
+      std::vector<double> ref(3 * g.nodes());
+      sp.spread(X, F, ref);
+      const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
+      ASSERT_EQ(tiled.size(), ref.size());
+      EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)))
+          << g.nx << "x" << g.ny << "x" << g.nz << ", M = " << M;
+      double s = 0;
+      for (double v : ref) s += std::fabs(v);
+      EXPECT_GT(s, 0.0);  // the comparison is not between two zero fields
+    }
+}
+
+TEST(TiledScatter, CandidatesAreEachMarkerReachingTheTileOnce) {
+  // Every marker with an entry in a tile is visited exactly once by the tile's candidate runs
+  // (twice would add its entries twice); no marker is visited twice; every tile a stencil
+  // reaches is marked.
+  int reached = 0;
+  for (const Grid& g : kGrids) {
+    const std::vector<Vec3> X = markers(g, 301, 5u);
+    const Bins b = make_bins(g, X);
+    const TileGrid t = tile_grid(g);
+    std::vector<std::vector<char>> marked(X.size(), std::vector<char>(t.count(), 0));
+    for (std::size_t m = 0; m < X.size(); ++m)
+      for_each_touched_tile(b.st[m], g, t, [&](int tile) { marked[m][tile] = 1; });
+    for (int tile = 0; tile < t.count(); ++tile) {
+      const TileBox box = tile_box(t, g, tile);
+      std::vector<int> seen(X.size(), 0);
+      for_each_candidate(g, b, box, [&seen](int m) { seen[m] += 1; });
+      for (std::size_t m = 0; m < X.size(); ++m) {
+        const MarkerStencil st = marker_stencil(X[m]);
+        bool in = false;
+        for (int k = 0; k < kStencilNodes; ++k) {
+          const std::size_t n = stencil_node(st, g, k).node;
+          const int x = static_cast<int>(n % g.nx), y = static_cast<int>(n / g.nx % g.ny),
+                    z = static_cast<int>(n / (static_cast<std::size_t>(g.nx) * g.ny));
+          in = in || (x >= box.x0 && x < box.x1 && y >= box.y0 && y < box.y1 && z >= box.z0 && z < box.z1);
+        }
+        reached += in;
+        EXPECT_LE(seen[m], 1) << "grid " << g.nx << "x" << g.ny << "x" << g.nz << ", tile " << tile << ", marker " << m;
+        if (in) {
+          EXPECT_EQ(seen[m], 1) << "grid " << g.nx << "x" << g.ny << "x" << g.nz << ", tile " << tile << ", marker " << m;
+          EXPECT_TRUE(marked[m][tile]) << "tile not marked";
+        }
+      }
+    }
+  }
+  EXPECT_GT(reached, 3000);
+}
+
+TEST(TiledScatter, ManyMarkersAtOneNodeStayExact) {
+  // 1001 markers on a 4 x 4 x 4 box: every marker reaches every node, several times across the
+  // seams, and the per-bin count (so the scale's contributor bound) is large.
+  const Grid g{4, 4, 4};
+  const std::vector<Vec3> X = markers(g, 1001, 17u);
+  std::vector<Vec3> F(X.size());
+  for (std::size_t m = 0; m < F.size(); ++m) F[m] = {std::sin(1.0 + m), std::cos(2.0 * m), 0.25 - 1e-3 * m};
+  reference::ForceSpreader sp(g);
+  std::vector<double> ref(3 * g.nodes());
+  sp.spread(X, F, ref);
+  const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
+  ASSERT_EQ(tiled.size(), ref.size());
+  EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)));
+}
