@@ -138,6 +138,7 @@ struct TileRowMasks {
 RBC_HD_INLINE TileRowMasks tile_row_masks(const TileStencil& s, const Grid& g, const TileBox& b) {
   TileRowMasks r;
   r.x = r.y = r.z = 0u;
+  RBC_UNROLL
   for (int k = 0; k < 4; ++k) {
     const int x = wrap_ahead(s.fx + k, g.nx), y = mirror_row(s.fy + k, g.ny), z = wrap_ahead(s.fz + k, g.nz);
     r.lx[k] = x - b.x0, r.ly[k] = y - b.y0, r.lz[k] = z - b.z0;
@@ -152,10 +153,13 @@ RBC_HD_INLINE TileRowMasks tile_row_masks(const TileStencil& s, const Grid& g, c
 // local = lx + 8 (ly + 8 lz), D = (wx wy) wz as stencil_node's.
 template <class Add>
 RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMasks& r, Add add) {
+  RBC_UNROLL
   for (int kz = 0; kz < 4; ++kz) {
     if (!((r.z >> kz) & 1u)) continue;
+    RBC_UNROLL
     for (int ky = 0; ky < 4; ++ky) {
       if (!((r.y >> ky) & 1u)) continue;
+      RBC_UNROLL
       for (int kx = 0; kx < 4; ++kx) {
         if (!((r.x >> kx) & 1u)) continue;
         add(r.lx[kx] + kTileEdge * (r.ly[ky] + kTileEdge * r.lz[kz]), stencil_weight(s.wx[kx], s.wy[ky], s.wz[kz]));
