@@ -26,6 +26,8 @@ namespace rbc::ibm {
 struct FixedScale {
   int e = 0;           // contributions in units of 2^-e
   bool finite = true;  // false when some F is inf or NaN: the spread field is NaN there
+  bool pow2 = false;   // 2^e and 2^-e are normal doubles (up, down): scale by one multiply
+  double up = 1, down = 1;
 };
 
 // e = 62 - x for Fmax W = f 2^x, f in [0.5, 1) (so 2^e Fmax W < 2^62); Fmax W = 0 gives e = 62.
@@ -38,10 +40,11 @@ RBC_HD_INLINE FixedScale fixed_scale(double Fmax, double W) {
   int x = 0;
   (void)frexp(Fmax * W, &x);
   s.e = 62 - x;
+  s.pow2 = s.e >= -1022 && s.e <= 1022;
+  if (s.pow2) s.up = ldexp(1.0, s.e), s.down = ldexp(1.0, -s.e);
   return s;
 }
 
-// round(v 2^e) to the nearest integer (ties to even), as the two's-complement bits.
 RBC_HD_INLINE double quiet_nan() {
 #if defined(__CUDA_ARCH__)
   return __longlong_as_double(0x7ff8000000000000LL);
@@ -50,13 +53,25 @@ RBC_HD_INLINE double quiet_nan() {
 #endif
 }
 
+// x rounded to the nearest integer, ties to even (|x| < 2^63): truncation, then the exact
+// fractional part decides (the host's inline form of llrint in the default rounding mode).
+RBC_HD_INLINE std::int64_t round_half_even(double x) {
+#if defined(__CUDA_ARCH__)
+  return __double2ll_rn(x);
+#else
+  std::int64_t r = static_cast<std::int64_t>(x);  // toward zero
+  const double f = x - static_cast<double>(r);     // exact: the fraction bits of x
+  if (f > 0.5 || (f == 0.5 && (r & 1))) ++r;
+  else if (f < -0.5 || (f == -0.5 && (r & 1))) --r;
+  return r;
+#endif
+}
+
+// v 2^e (exact: a power-of-two scaling that cannot overflow here), rounded to an integer, as
+// its two's-complement bits. A multiply by 2^e and ldexp round alike (both are correctly rounded).
 RBC_HD_INLINE std::uint64_t quantize(double v, const FixedScale& s) {
   if (!s.finite) return 0;
-#if defined(__CUDA_ARCH__)
-  return static_cast<std::uint64_t>(__double2ll_rn(ldexp(v, s.e)));
-#else
-  return static_cast<std::uint64_t>(std::llrint(std::ldexp(v, s.e)));
-#endif
+  return static_cast<std::uint64_t>(round_half_even(s.pow2 ? v * s.up : ldexp(v, s.e)));
 }
 
 // The double nearest the integer sum q (two's-complement bits), times 2^-e.
@@ -64,10 +79,11 @@ RBC_HD_INLINE double dequantize(std::uint64_t q, const FixedScale& s) {
   if (!s.finite) return quiet_nan();
   const std::int64_t i = static_cast<std::int64_t>(q);  // modular (two's complement)
 #if defined(__CUDA_ARCH__)
-  return ldexp(__ll2double_rn(i), -s.e);
+  const double d = __ll2double_rn(i);
 #else
-  return std::ldexp(static_cast<double>(i), -s.e);
+  const double d = static_cast<double>(i);
 #endif
+  return s.pow2 ? d * s.down : ldexp(d, -s.e);
 }
 
 // One contribution D F_m (eq. delta_f) in fixed point: q_a = round(2^e (D F_m,a)).

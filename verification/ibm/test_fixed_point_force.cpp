@@ -83,6 +83,30 @@ TEST(FixedPoint, ScaleIsTheLargestWithHeadroom) {
   EXPECT_FALSE(fixed_scale(std::nan(""), 1).finite);
 }
 
+// The host's inline rounding is llrint's (nearest, ties to even) on ties, halves, near-integers
+// and the whole range up to 2^62; and a scale by multiply equals ldexp.
+TEST(FixedPoint, RoundingAndScalingMatchLibm) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> xs = {0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+                            0x1p52 + 1, -0x1p52 - 1, 0x1p51 + 0.5, 0x1p61, -0x1p62, 0.0, -0.0};
+  for (int i = 0; i < 100000; ++i) xs.push_back(std::ldexp(U(rng), i % 63));
+  for (int i = 0; i < 1000; ++i) xs.push_back(std::floor(std::ldexp(U(rng), 40)) + 0.5);
+  for (double x : xs) ASSERT_EQ(round_half_even(x), std::llrint(x)) << x;
+  for (int e : {-900, -60, 0, 17, 62, 400, 1000}) {
+    FixedScale s;
+    s.e = e, s.pow2 = true, s.up = std::ldexp(1.0, e), s.down = std::ldexp(1.0, -e);
+    FixedScale t = s;
+    t.pow2 = false;
+    for (int i = 0; i < 1000; ++i) {
+      const double v = std::ldexp(U(rng), 60 - e - (i % 70));
+      ASSERT_EQ(quantize(v, s), quantize(v, t)) << v << " e " << e;
+      const std::uint64_t q = quantize(v, s) * 977u;
+      ASSERT_EQ(dequantize(q, s), dequantize(q, t)) << e;
+    }
+  }
+}
+
 // Integer sums are exact: any order of the same contributions gives the same bits.
 TEST(FixedPoint, SumsAreOrderFree) {
   std::mt19937_64 rng(2);
