@@ -55,7 +55,7 @@ std::vector<std::string> CellSystem::stage_lines() const {
     v.push_back(b);
   }
   if (volume_constraint_) v.push_back("volume-constraint: projection to V0 every step");
-  std::snprintf(b, sizeof b, "immersed-boundary: cosine 4-point delta, %s node update",
+  std::snprintf(b, sizeof b, "immersed-boundary: cosine 4-point delta, fixed-point spreading, %s node update",
                 integrator_ == NodeIntegrator::rk4 ? "RK4" : "Euler");
   v.push_back(b);
   if (has_viscosity_contrast()) {
