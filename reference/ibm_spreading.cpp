@@ -16,8 +16,9 @@ namespace rbc::reference {
 ForceSpreader::ForceSpreader(const Grid& g) : g_(g) {}
 
 // The fixed-point scale (core/ibm/fixed_point_force.hpp): Fmax over the markers' components and
-// the most markers in one bin (core/ibm/marker_bins.hpp). Maxima and counts: order-free.
-ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& X, const std::vector<Vec3>& F) {
+// the most markers in one bin (core/ibm/marker_bins.hpp; bin_[m] from step 1). Maxima and
+// counts: order-free.
+ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& F) {
   double Fmax = 0;
   bool finite = true;
   for (const Vec3& f : F) {
@@ -27,8 +28,8 @@ ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& X, const std::v
   }
   if (bin_markers_.size() != ibm::bin_count(g_)) bin_markers_.assign(ibm::bin_count(g_), 0);
   long long most = 0;
-  for (const Vec3& p : X) most = std::max<long long>(most, ++bin_markers_[ibm::stencil_bin(ibm::marker_stencil(p), g_)]);
-  for (const Vec3& p : X) bin_markers_[ibm::stencil_bin(ibm::marker_stencil(p), g_)] = 0;  // ready for the next call
+  for (std::size_t b : bin_) most = std::max<long long>(most, ++bin_markers_[b]);
+  for (std::size_t b : bin_) bin_markers_[b] = 0;  // ready for the next call
   return ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
 }
 
@@ -52,14 +53,15 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
       for (int a = 0; a < 3; ++a) field[a * N + touched_[r]] = 0.0;
   }
 
-  scale_ = scale_of(X, F);
-
-  // 1. Contributions, 64 per marker (mirror rule applied by stencil_node), in slot order.
+  // 1. Contributions, 64 per marker (mirror rule applied by stencil_node), in slot order, and
+  //    each marker's bin for the fixed-point scale.
   c_.resize(static_cast<std::size_t>(K) * M);
   D_.resize(c_.size());
+  bin_.resize(M);
 #pragma omp parallel for schedule(static)
   for (long m = 0; m < M; ++m) {
     const ibm::MarkerStencil st = ibm::marker_stencil(X[m]);
+    bin_[m] = ibm::stencil_bin(st, g_);
     const ibm::StencilRows rw = ibm::stencil_rows(st, g_);  // = stencil_node, entry by entry
     std::size_t slot = static_cast<std::size_t>(K) * m;
     for (int kz = 0; kz < 4; ++kz)
@@ -69,6 +71,8 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
           D_[slot] = ibm::stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
         }
   }
+
+  scale_ = scale_of(F);
 
   // 2. Group the slots by node, keeping ascending slot order within each node: the touched
   //    nodes, sorted, get ranks r; a counting sort places each slot in its node's run

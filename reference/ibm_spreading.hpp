@@ -3,9 +3,9 @@
 //   f(x_n) = sum_m F_m D(x_n - X_m)          (paper eq. delta_f, lattice units dx = 1),
 // written as a GATHER whose sums are in 64-bit fixed point (core/ibm/fixed_point_force.hpp,
 // decision 38), so the field is bitwise independent of the thread count and of any order:
-//   0. the scale 2^-e of the fixed point, from max |F| and the most markers in one bin;
 //   1. every marker lists its 64 stencil contributions (fluid node, marker m, slot k, D),
 //      a ghost row's contribution going to its mirror row (core/ibm/marker_stencil.hpp);
+//      then the scale 2^-e of the fixed point, from max |F| and the most markers in one bin;
 //   2. the contributions are grouped by node (a counting sort over the touched nodes);
 //   3. each touched node adds its contributions, each rounded to a multiple of 2^-e, as
 //      integers, and converts the sum back once; untouched nodes hold 0.
@@ -49,10 +49,11 @@ class ForceSpreader {
     std::uint64_t node;  // fluid node receiving the force
     std::uint64_t slot;  // 64 m + k: marker m, stencil entry k
   };
-  ibm::FixedScale scale_of(const std::vector<Vec3>& X, const std::vector<Vec3>& F);
+  ibm::FixedScale scale_of(const std::vector<Vec3>& F);
   Grid g_;
   ibm::FixedScale scale_;
   std::vector<int> bin_markers_;     // per marker bin: markers in it (zero between calls)
+  std::vector<std::size_t> bin_;     // per marker: its bin
   std::vector<Contribution> c_;
   std::vector<double> D_;            // weight per slot
   std::vector<std::size_t> touched_; // ascending

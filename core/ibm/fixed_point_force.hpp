@@ -17,6 +17,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#if defined(__SSE2__) && defined(__x86_64__) && !defined(__CUDA_ARCH__)
+#include <emmintrin.h>
+#endif
 
 #include "core/platform.hpp"
 #include "core/vec3.hpp"
@@ -53,11 +56,15 @@ RBC_HD_INLINE double quiet_nan() {
 #endif
 }
 
-// x rounded to the nearest integer, ties to even (|x| < 2^63): truncation, then the exact
-// fractional part decides (the host's inline form of llrint in the default rounding mode).
+// x rounded to the nearest integer, ties to even (|x| < 2^63), as llrint in the default
+// rounding mode: one conversion instruction on the device and on x86-64 (cvtsd2si rounds by
+// MXCSR, round-to-nearest-even unless a program changes it); elsewhere truncation, then the
+// exact fractional part decides.
 RBC_HD_INLINE std::int64_t round_half_even(double x) {
 #if defined(__CUDA_ARCH__)
   return __double2ll_rn(x);
+#elif defined(__SSE2__) && defined(__x86_64__)
+  return _mm_cvtsd_si64(_mm_set_sd(x));
 #else
   std::int64_t r = static_cast<std::int64_t>(x);  // toward zero
   const double f = x - static_cast<double>(r);     // exact: the fraction bits of x
