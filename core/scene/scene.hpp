@@ -31,7 +31,7 @@ struct Scene {
   std::string law = "skalak";
   double C = 100, Ca0 = 0.05, lambda = 5, kb = 5e-19, Gs = 4e-6, a0 = 4e-6;
   // [gpu]
-  std::string spreading = "gather";
+  std::string spreading = "tiled";
   // [output]
   bool vtk = true;
   double vtk_interval = 0, progress_seconds = 2;

@@ -77,9 +77,9 @@ std::vector<KeySpec> build() {
       real("cells", "Gs", "N/m", "4e-6", 0, true, 1, false, "surface shear modulus (converts kb)"),
       real("cells", "a0", "m", "4e-6", 0, true, 1, false, "cell radius (converts kb)"),
       // [gpu] implementation choices of the CUDA backend (no effect on the physics)
-      text("gpu", "spreading", "\"gather\"", {"gather", "atomic", "tiled"},
-           "--backend gpu: sorted gather, integer atomics, or shared-memory tiles; all three add in fixed "
-           "point and give the reference's field bit for bit (no effect on the reference backend)"),
+      text("gpu", "spreading", "\"tiled\"", {"gather", "atomic", "tiled"},
+           "--backend gpu: shared-memory tiles (fastest), sorted gather, or integer atomics; all three add "
+           "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
       // [output]
       boolean("output", "vtk", "true", "write VTK XML fields (ParaView) at the end of the run"),
       real("output", "vtk_interval", "strain", "0.0", 0, false, 1e7, false,
