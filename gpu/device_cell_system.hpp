@@ -53,15 +53,15 @@ class DeviceCellSystem final : public run::CellStages {
   int num_markers() const;
   std::vector<Vec3> nodes() const;  // downloads (synchronises)
 
-  // Spreading with atomicAdd instead of the sorted gather (fast path, not bitwise: the order of
-  // the additions at a node follows the thread schedule). Off by default.
+  // The spreading (gpu.spreading sets it from the scene; all add in fixed point and give the
+  // same field): integer atomics, or the tiles of gpu/gpu_tiled_spreading.hpp, else the sorted
+  // gather. Tiles win over both at phi = 0.41 (docs/gpu.md).
   void set_atomic_spreading(bool on);
-  // The tiled gather of gpu/gpu_tiled_spreading.hpp: the reference's sum (bitwise) without
-  // sorting the 64 contributions per marker. Off by default: measured slower than the sorted
-  // gather (docs/gpu.md).
   void set_tiled_spreading(bool on);
+  // The tile scatter's mapping (GpuTiledSpreader::set_warp_per_candidate; benchmarks).
+  void set_tile_warp_per_candidate(bool on, int min_blocks = 1);
   void set_stage_timing(bool on);  // CUDA events around each stage
-  // CUDA events around the phases inside the active spreader (sorted or tiled gather; the atomic
+  // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.
   void set_spreading_phase_timing(bool on);
   std::vector<SpreadPhase> spreading_phase_times() const;  // synchronises
