@@ -21,7 +21,6 @@
 #include <cuda_runtime.h>
 
 #include <chrono>
-#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -146,23 +145,7 @@ int main(int argc, char** argv) {
   };
   // Tiles first: the memory per membrane node is that of the tiled run (the sorted gather's
   // buffers, measured after it, are reported on their own).
-  // The tile scatter's mappings: (warp | thread per candidate) x (no register cap | 3 blocks/SM).
-  struct TileVariant {
-    const char* name;
-    bool warp;
-    int min_blocks;
-    double ms = 0;
-    gpu::CellStageTimes t{};
-  };
-  TileVariant tv[] = {{"tiles, thread/cand.", false, 1}, {"tiles, thread/cand., 3 blk", false, 3},
-                      {"tiles, warp/cand., 3 blk", true, 3}, {"tiles, warp/cand.", true, 1}};
-  for (TileVariant& v : tv) {
-    cells.set_tile_warp_per_candidate(v.warp, v.min_blocks);
-    std::tie(v.ms, v.t) = measure(Spreading::tiled);
-    phases.back().first = v.name;
-  }
-  const double ms_coupled_tiled = tv[3].ms;
-  const gpu::CellStageTimes stl = tv[3].t;
+  const auto [ms_coupled_tiled, stl] = measure(Spreading::tiled);
   const double mem2 = free_bytes();
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
@@ -208,8 +191,7 @@ int main(int argc, char** argv) {
               ms_fluid, 1.0, N / (ms_fluid * 1e-3) * 1e-6, 100 * ms_copy / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
-  for (const TileVariant& v : tv)
-    std::printf("  coupled step, %-20s %10.4f %10.2f\n", v.name, v.ms, v.ms / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -221,10 +203,10 @@ int main(int argc, char** argv) {
   line("membrane (el+bend+vol)", stl.membrane, st.membrane, ne, "elements", B_membrane / ne);
   auto spread_line = [&](const char* name, double ms_total, double bytes) {
     const double ms = ms_total / K;
-    std::printf("  %-26s %9.4f ms   %8.3g markers/s   model %5.0f B/marker -> %7.1f GB/s\n", name, ms,
+    std::printf("  %-22s %9.4f ms   %8.3g markers/s   model %5.0f B/marker -> %7.1f GB/s\n", name, ms,
                 M / (ms * 1e-3), bytes, bytes * M / (ms * 1e-3) * 1e-9);
   };
-  for (const TileVariant& v : tv) spread_line(v.name, v.t.spreading, B_tiled);
+  spread_line("spreading, tiles", stl.spreading, B_tiled);
   spread_line("spreading, sorted", st.spreading, B_spread);
   spread_line("spreading, atomic", sa.spreading, B_atomic);
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);

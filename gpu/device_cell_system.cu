@@ -80,8 +80,6 @@ struct DeviceCellSystem::Impl {
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   std::unique_ptr<GpuTiledSpreader> tiled;
-  bool tile_warp = true;  // GpuTiledSpreader::set_warp_per_candidate
-  int tile_min_blocks = 1;
   long long timed_steps = 0;
   StageClock<5> clock;
 
@@ -167,10 +165,7 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.clock.begin(kSpreading);
   // After a change of mode the previous mode's record of written nodes is not this one's.
   const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
-  if (d.tiled && d.clear_all) {  // a fresh spreader: its first call clears all
-    d.tiled = std::make_unique<GpuTiledSpreader>(d.g);
-    d.tiled->set_warp_per_candidate(d.tile_warp, d.tile_min_blocks);
-  }
+  if (d.tiled && d.clear_all) d.tiled = std::make_unique<GpuTiledSpreader>(d.g);  // first call clears all
   d.clear_all = false;
   if (d.tiled)
     d.tiled->spread(d.X.data(), d.F.data(), d.M, field);
@@ -237,17 +232,8 @@ void DeviceCellSystem::set_atomic_spreading(bool on) {
 
 void DeviceCellSystem::set_tiled_spreading(bool on) {
   d_->clear_all |= on != static_cast<bool>(d_->tiled);
-  if (on && !d_->tiled) {
-    d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
-    d_->tiled->set_warp_per_candidate(d_->tile_warp, d_->tile_min_blocks);
-  }
+  if (on && !d_->tiled) d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
   if (!on) d_->tiled.reset();
-}
-
-void DeviceCellSystem::set_tile_warp_per_candidate(bool on, int min_blocks) {
-  d_->tile_warp = on;
-  d_->tile_min_blocks = min_blocks;
-  if (d_->tiled) d_->tiled->set_warp_per_candidate(on, min_blocks);
 }
 
 void DeviceCellSystem::set_stage_timing(bool on) {

@@ -58,8 +58,6 @@ class DeviceCellSystem final : public run::CellStages {
   // gather. Tiles win over both at phi = 0.41 (docs/gpu.md).
   void set_atomic_spreading(bool on);
   void set_tiled_spreading(bool on);
-  // The tile scatter's mapping (GpuTiledSpreader::set_warp_per_candidate; benchmarks).
-  void set_tile_warp_per_candidate(bool on, int min_blocks = 1);
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

@@ -79,12 +79,10 @@ __global__ void compact(unsigned char* __restrict__ active, int n, int* __restri
 }
 
 // Step 5: one block per active tile (blocks beyond *n return). The candidate segments
-// (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; candidates add their entries
-// in the tile to the shared fixed-point accumulator, and the block writes every node of the tile.
-// kWarp: one warp per candidate, lane j taking entries j and j + 32; else one thread per
-// candidate, all 64 entries.
-template <bool kWarp, int kMinBlocks>
-__global__ void __launch_bounds__(kTileThreads, kMinBlocks)  // kMinBlocks 3: <= 85 registers
+// (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
+// candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
+// block writes every node of the tile.
+__global__ void __launch_bounds__(kTileThreads)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                  const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
@@ -113,15 +111,7 @@ __global__ void __launch_bounds__(kTileThreads, kMinBlocks)  // kMinBlocks 3: <=
   }
   __syncthreads();
   const FixedScale sc = *scale;
-  auto add = [&](int l, double D, const Vec3& Fm) {
-    const FixedForce q = quantized_contribution(D, Fm, sc);
-    atomicAdd(acc + l, static_cast<unsigned long long>(q.x));
-    atomicAdd(acc + kTileNodes + l, static_cast<unsigned long long>(q.y));
-    atomicAdd(acc + 2 * kTileNodes + l, static_cast<unsigned long long>(q.z));
-  };
-  constexpr int kStep = kWarp ? kTileThreads / 32 : kTileThreads;
-  const int lane = threadIdx.x % 32;
-  for (int ci = kWarp ? threadIdx.x / 32 : threadIdx.x; ci < total; ci += kStep) {
+  for (int ci = threadIdx.x; ci < total; ci += kTileThreads) {
     int lo = 0, hi = ns - 1;  // the last segment starting at or before ci
     while (lo < hi) {
       const int mid = (lo + hi + 1) / 2;
@@ -133,16 +123,12 @@ __global__ void __launch_bounds__(kTileThreads, kMinBlocks)  // kMinBlocks 3: <=
     const TileRowMasks r = tile_row_masks(s, g, b);
     if (!(r.x && r.y && r.z)) continue;
     const Vec3 Fm = F[m];
-    int l;
-    double D;
-    if (kWarp) {
-      for (int k = lane; k < kStencilNodes; k += 32)
-        if (tile_entry(s, r, k, l, D)) add(l, D, Fm);
-    } else {
-      RBC_UNROLL
-      for (int k = 0; k < kStencilNodes; ++k)
-        if (tile_entry(s, r, k, l, D)) add(l, D, Fm);
-    }
+    for_each_entry_in_tile(s, r, [&](int l, double D) {
+      const FixedForce q = quantized_contribution(D, Fm, sc);
+      atomicAdd(acc + l, static_cast<unsigned long long>(q.x));
+      atomicAdd(acc + kTileNodes + l, static_cast<unsigned long long>(q.y));
+      atomicAdd(acc + 2 * kTileNodes + l, static_cast<unsigned long long>(q.z));
+    });
   }
   __syncthreads();
   const std::size_t N = g.nodes();
@@ -172,8 +158,6 @@ struct GpuTiledSpreader::Impl {
   DeviceBuffer<int> rank, sorted, count, start, list, prev_list, n, prev_n;
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
-  bool warp_per_candidate = true;
-  int min_blocks = 1;  // __launch_bounds__ of the scatter: 1 (no register cap) or 3
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -238,23 +222,12 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(3);
-  auto launch = [&](auto kernel) {
-    kernel<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F,
-                                 s.scale.device(), d_field);
-  };
-  if (s.warp_per_candidate)
-    s.min_blocks == 3 ? launch(tile_scatter<true, 3>) : launch(tile_scatter<true, 1>);
-  else
-    s.min_blocks == 3 ? launch(tile_scatter<false, 3>) : launch(tile_scatter<false, 1>);
+  tile_scatter<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(),
+                                     d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(4);
   std::swap(s.list, s.prev_list);
   std::swap(s.n, s.prev_n);
-}
-
-void GpuTiledSpreader::set_warp_per_candidate(bool on, int min_blocks) {
-  d_->warp_per_candidate = on;
-  d_->min_blocks = min_blocks == 3 ? 3 : 1;
 }
 
 void GpuTiledSpreader::set_phase_timing(bool on) {

@@ -33,11 +33,6 @@ class GpuTiledSpreader {
   // promises nothing else wrote to the field since. Asynchronous (no host synchronisation).
   void spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field);
 
-  // The scatter's mapping (benchmarks and tests; the same field either way): one warp per
-  // candidate marker, lanes over its 64 entries (default), or one thread per candidate; min_blocks 3
-  // caps the kernel's registers for 3 blocks per SM (else 1: no cap).
-  void set_warp_per_candidate(bool on, int min_blocks = 1);
-
   // CUDA events around the phases of spread() (benchmarks): total ms per phase since
   // set_phase_timing(true); phase_times synchronises.
   struct Phase {

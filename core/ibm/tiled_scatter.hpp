@@ -149,20 +149,23 @@ RBC_HD_INLINE TileRowMasks tile_row_masks(const TileStencil& s, const Grid& g, c
   return r;
 }
 
-// Entry k = kx + 4 (ky + 4 kz) of a candidate: true when it lies in the tile, with its local
-// index lx + 8 (ly + 8 lz) and D = (wx wy) wz as stencil_node's. The weights are picked by
-// selects, not by a run-time array index (registers on the device, no local memory).
-RBC_HD_INLINE double pick4(const double* w, int k) {
-  return k == 0 ? w[0] : (k == 1 ? w[1] : (k == 2 ? w[2] : w[3]));
-}
-RBC_HD_INLINE int pick4(const int* v, int k) { return k == 0 ? v[0] : (k == 1 ? v[1] : (k == 2 ? v[2] : v[3])); }
-
-RBC_HD_INLINE bool tile_entry(const TileStencil& s, const TileRowMasks& r, int k, int& local, double& D) {
-  const int kx = k & 3, ky = (k >> 2) & 3, kz = k >> 4;
-  if (!((r.x >> kx) & (r.y >> ky) & (r.z >> kz) & 1u)) return false;
-  local = pick4(r.lx, kx) + kTileEdge * (pick4(r.ly, ky) + kTileEdge * pick4(r.lz, kz));
-  D = stencil_weight(pick4(s.wx, kx), pick4(s.wy, ky), pick4(s.wz, kz));
-  return true;
+// add(local, D) for each entry k = kx + 4 (ky + 4 kz) of the candidate that lies in the tile:
+// local = lx + 8 (ly + 8 lz), D = (wx wy) wz as stencil_node's.
+template <class Add>
+RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMasks& r, Add add) {
+  RBC_UNROLL
+  for (int kz = 0; kz < 4; ++kz) {
+    if (!((r.z >> kz) & 1u)) continue;
+    RBC_UNROLL
+    for (int ky = 0; ky < 4; ++ky) {
+      if (!((r.y >> ky) & 1u)) continue;
+      RBC_UNROLL
+      for (int kx = 0; kx < 4; ++kx) {
+        if (!((r.x >> kx) & 1u)) continue;
+        add(r.lx[kx] + kTileEdge * (r.ly[ky] + kTileEdge * r.lz[kz]), stencil_weight(s.wx[kx], s.wy[ky], s.wz[kz]));
+      }
+    }
+  }
 }
 
 // ---- which tiles to visit ----------------------------------------------------------------------

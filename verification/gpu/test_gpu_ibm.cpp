@@ -299,23 +299,20 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
   grids.push_back({70, 40, 60});
   for (const Grid& g : grids)
-    for (int M : {1, 7, 1001, 5000})
-      for (const bool warp : {true, false}) {  // both mappings of the scatter
-        gpu::GpuTiledSpreader tiled(g);
-        tiled.set_warp_per_candidate(warp);
-        gpu::GpuImmersedBoundary ib(g);
-        const auto X = markers(g, M, 21u + M);
-        const auto F = random_vectors(X.size(), 1.0, 22u + M);
-        std::vector<double> fr, ft, fg;
-        reference::spread_forces(g, X, F, fr);
-        tiled.spread_forces(X, F, ft);
-        ib.spread_forces(X, F, fg);
-        const auto d = test::compare(ft, fr);
-        w.add(d);
-        const std::string what = std::string(warp ? "warp" : "thread") + " per candidate, " + label(g, M);
-        expect_agree(d, "tiled spreading, " + what);
-        EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << what;
-      }
+    for (int M : {1, 7, 1001, 5000}) {
+      gpu::GpuTiledSpreader tiled(g);
+      gpu::GpuImmersedBoundary ib(g);
+      const auto X = markers(g, M, 21u + M);
+      const auto F = random_vectors(X.size(), 1.0, 22u + M);
+      std::vector<double> fr, ft, fg;
+      reference::spread_forces(g, X, F, fr);
+      tiled.spread_forces(X, F, ft);
+      ib.spread_forces(X, F, fg);
+      const auto d = test::compare(ft, fr);
+      w.add(d);
+      expect_agree(d, "tiled spreading " + label(g, M));
+      EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << label(g, M);
+    }
   const Grid g{17, 11, 13};
   gpu::GpuTiledSpreader tiled(g);
   gpu::DeviceBuffer<double> field;

@@ -91,11 +91,7 @@ std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, cons
     std::vector<FixedForce> acc(kTileNodes);
     for_each_candidate(g, b, box, [&](int m) {
       const TileRowMasks r = tile_row_masks(b.st[m], g, box);
-      for (int k = 0; k < kStencilNodes; ++k) {  // the device's lanes take k and k + 32
-        int l;
-        double D;
-        if (tile_entry(b.st[m], r, k, l, D)) add_fixed(acc[l], quantized_contribution(D, F[m], sc));
-      }
+      for_each_entry_in_tile(b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
     });
     for (int l = 0; l < kTileNodes; ++l) {
       const int x = box.x0 + l % kTileEdge, y = box.y0 + l / kTileEdge % kTileEdge, z = box.z0 + l / (kTileEdge * kTileEdge);
