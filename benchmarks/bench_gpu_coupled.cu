@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
   // One spreading variant: the coupled step timed as a whole, then with events per stage.
   enum class Spreading { gather, atomic, tiled };
   std::vector<std::pair<std::string, std::vector<gpu::SpreadPhase>>> phases;  // per variant with phases
-  auto measure = [&](Spreading v) {
+  auto measure = [&](Spreading v, const char* label = nullptr) {
     cells.set_atomic_spreading(v == Spreading::atomic);
     cells.set_tiled_spreading(v == Spreading::tiled);
     const double ms = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) c.step(); }, kSteps, kWarm, kRepeats);
@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
     if (v != Spreading::atomic) {  // the spreader's own phases, over kSteps further steps
       cells.set_spreading_phase_timing(true);
       for (int r = 0; r < kSteps; ++r) c.step();
-      phases.push_back({v == Spreading::tiled ? "tiles" : "sorted gather", cells.spreading_phase_times()});
+      phases.push_back({label ? label : (v == Spreading::tiled ? "tiles" : "sorted gather"),
+                        cells.spreading_phase_times()});
       cells.set_spreading_phase_timing(false);
     }
     return std::pair<double, gpu::CellStageTimes>{ms, t};
@@ -150,6 +151,14 @@ int main(int argc, char** argv) {
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
   const double K = static_cast<double>(stl.steps);
+  // Same-process A/B of the two benchmark switches (same results): the tiles' 64-bit shared
+  // accumulator instead of the split one, and the node update in mesh order instead of bin order.
+  cells.set_shared_accumulator(gpu::SharedAccumulator::u64);
+  const auto [ms_tiled_u64, st_u64] = measure(Spreading::tiled, "tiles, 64-bit shared accumulator");
+  cells.set_shared_accumulator(gpu::SharedAccumulator::split32);
+  cells.set_binned_node_update(false);
+  const auto [ms_tiled_mesh, st_mesh] = measure(Spreading::tiled, "tiles, node update in mesh order");
+  cells.set_binned_node_update(true);
   const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
@@ -162,7 +171,8 @@ int main(int argc, char** argv) {
   int bits = 1;
   while (bits < 32 && ((g.nodes() - 1) >> bits) != 0) ++bits;
   const double passes = std::ceil(bits / 8.0);
-  // Per marker. The fixed-point scale: X twice, F, its bin count (80 B).
+  // Per marker. The fixed-point scale (sorted gather and atomic paths): X twice, F, its bin
+  // count (80 B); the tiles take it in their stencil pass (F, 24 B).
   // Sorted gather: keys and D written (768), radix passes over key + value (8 B each way), the
   // gather reads slot, D, F (768).  Atomic: 64 x 3 integer atomics (1536), the conversion's
   // atomicExch and field writes (2 x 1536), the clear of the previous stencils (1536).
@@ -172,7 +182,7 @@ int main(int argc, char** argv) {
   // this phi nearly every tile is active).
   const double B_scale = 80, B_update = 4 * 1536;
   const double B_spread = B_scale + 768 + 64 * 8 * 2 * passes + 768, B_atomic = B_scale + 4 * 1536;
-  const double B_tiled = B_scale + 160 + 20 + 140 * std::pow(11.0 / 8.0, 3) + 32.0 * N / M;
+  const double B_tiled = 24 + 160 + 20 + 140 * std::pow(11.0 / 8.0, 3) + 32.0 * N / M;
   const double ne = static_cast<double>(nc) * (2 * nn - 4), nd = 1.5 * ne;  // closed triangulation
   const double B_membrane = 3 * ne * (124 + 4) + 4 * nd * (128 + 4) + static_cast<double>(M) * 40;
   const double per_node = (mem0 - mem1) / N, per_marker = (mem1 - mem2) / M, per_node_lbm = (mem0 - mem_lbm) / N;
@@ -192,6 +202,8 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "  same, node update in mesh order", ms_tiled_mesh, ms_tiled_mesh / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -210,6 +222,10 @@ int main(int argc, char** argv) {
   spread_line("spreading, sorted", st.spreading, B_spread);
   spread_line("spreading, atomic", sa.spreading, B_atomic);
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);
+  std::printf("  %-22s %9.4f ms (tiles, split accumulator) against %9.4f ms (64-bit accumulator)\n",
+              "A/B: spreading", stl.spreading / K, st_u64.spreading / static_cast<double>(st_u64.steps));
+  std::printf("  %-22s %9.4f ms (bin order) against %9.4f ms (mesh order)\n", "A/B: node update",
+              stl.node_update / K, st_mesh.node_update / static_cast<double>(st_mesh.steps));
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);

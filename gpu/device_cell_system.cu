@@ -79,6 +79,8 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<int> first_outside;
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
+  bool binned_order = true;  // node update in the tiled spreading's bin order
+  SharedAccumulator accumulator = SharedAccumulator::split32;
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
   StageClock<5> clock;
@@ -165,7 +167,10 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.clock.begin(kSpreading);
   // After a change of mode the previous mode's record of written nodes is not this one's.
   const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
-  if (d.tiled && d.clear_all) d.tiled = std::make_unique<GpuTiledSpreader>(d.g);  // first call clears all
+  if (d.tiled && d.clear_all) {  // a fresh spreader: its first call clears all
+    d.tiled = std::make_unique<GpuTiledSpreader>(d.g);
+    d.tiled->set_shared_accumulator(d.accumulator);
+  }
   d.clear_all = false;
   if (d.tiled)
     d.tiled->spread(d.X.data(), d.F.data(), d.M, field);
@@ -181,7 +186,8 @@ void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
   Impl& d = *d_;
   const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
-  d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
+  const int* order = d.tiled && d.binned_order ? d.tiled->marker_order(d.M) : nullptr;
+  d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M, order);
   d.clock.end(kNodeUpdate);
   if (d.volume_constraint) {
     d.clock.begin(kVolume);
@@ -232,8 +238,18 @@ void DeviceCellSystem::set_atomic_spreading(bool on) {
 
 void DeviceCellSystem::set_tiled_spreading(bool on) {
   d_->clear_all |= on != static_cast<bool>(d_->tiled);
-  if (on && !d_->tiled) d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
+  if (on && !d_->tiled) {
+    d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
+    d_->tiled->set_shared_accumulator(d_->accumulator);
+  }
   if (!on) d_->tiled.reset();
+}
+
+void DeviceCellSystem::set_binned_node_update(bool on) { d_->binned_order = on; }
+
+void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {
+  d_->accumulator = a;
+  if (d_->tiled) d_->tiled->set_shared_accumulator(a);
 }
 
 void DeviceCellSystem::set_stage_timing(bool on) {

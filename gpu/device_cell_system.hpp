@@ -20,6 +20,7 @@
 #include "core/run/cell_stages.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
+#include "gpu/gpu_tiled_spreading.hpp"
 
 namespace rbc::gpu {
 
@@ -58,6 +59,10 @@ class DeviceCellSystem final : public run::CellStages {
   // gather. Tiles win over both at phi = 0.41 (docs/gpu.md).
   void set_atomic_spreading(bool on);
   void set_tiled_spreading(bool on);
+  // Benchmark switches (same results either way): the tiles' shared accumulator, and the node
+  // update over the markers in the tiled spreading's bin order (else in mesh order).
+  void set_shared_accumulator(SharedAccumulator a);
+  void set_binned_node_update(bool on);
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

@@ -2,6 +2,7 @@
 #include "core/ibm/marker_bins.hpp"
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_fixed_scale.hpp"
+#include "gpu/fixed_scale_maxima.cuh"
 
 namespace rbc::gpu {
 
@@ -9,33 +10,20 @@ namespace {
 
 constexpr int kBlock = 256;
 
-// Count each marker into its bin and take the block's maxima of the counts and of
-// |F_m|_inf (as bits: non-negative doubles, inf and NaN order like their bit patterns).
+// Count each marker into its bin; the block's maxima of the counts and of |F_m|_inf.
 __global__ void __launch_bounds__(kBlock)
 count_and_max(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, Grid g, int* __restrict__ bins,
               unsigned long long* __restrict__ most) {
-  __shared__ unsigned long long c[kBlock], a[kBlock];
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
-  c[threadIdx.x] = 0, a[threadIdx.x] = 0;
+  unsigned long long c = 0, a = 0;
   if (m < M) {
-    c[threadIdx.x] = atomicAdd(bins + ibm::stencil_bin(ibm::marker_stencil(X[m]), g), 1) + 1;
-    a[threadIdx.x] = static_cast<unsigned long long>(__double_as_longlong(ibm::max_abs_component(F[m])));
+    c = atomicAdd(bins + ibm::stencil_bin(ibm::marker_stencil(X[m]), g), 1) + 1;
+    a = static_cast<unsigned long long>(__double_as_longlong(ibm::max_abs_component(F[m])));
   }
-  __syncthreads();
-  for (int h = kBlock / 2; h > 0; h /= 2) {
-    if (threadIdx.x < h) {
-      c[threadIdx.x] = max(c[threadIdx.x], c[threadIdx.x + h]);
-      a[threadIdx.x] = max(a[threadIdx.x], a[threadIdx.x + h]);
-    }
-    __syncthreads();
-  }
-  if (threadIdx.x == 0) {
-    atomicMax(most, c[0]);
-    atomicMax(most + 1, a[0]);
-  }
+  reduce_scale_maxima(c, a, most);
 }
 
-__global__ void finish(Grid g, unsigned long long* __restrict__ most, ibm::FixedScale* __restrict__ s) {
+__global__ void finish_kernel(Grid g, unsigned long long* __restrict__ most, ibm::FixedScale* __restrict__ s) {
   const double Fmax = __longlong_as_double(static_cast<long long>(most[1]));
   *s = ibm::fixed_scale(Fmax, ibm::reach_bound(static_cast<long long>(most[0]), g));
   most[0] = 0, most[1] = 0;  // ready for the next call
@@ -49,8 +37,6 @@ __global__ void __launch_bounds__(kBlock) clear_bins(const Vec3* __restrict__ X,
 }  // namespace
 
 DeviceFixedScale::DeviceFixedScale(const Grid& g) : g_(g) {
-  bin_markers_.resize(ibm::bin_count(g));
-  RBC_CUDA_CHECK(cudaMemset(bin_markers_.data(), 0, bin_markers_.size() * sizeof(int)));
   most_.resize(2);
   RBC_CUDA_CHECK(cudaMemset(most_.data(), 0, 2 * sizeof(unsigned long long)));
   scale_.resize(1);
@@ -58,16 +44,24 @@ DeviceFixedScale::DeviceFixedScale(const Grid& g) : g_(g) {
 
 void DeviceFixedScale::compute(const Vec3* d_X, const Vec3* d_F, int M) {
   const unsigned nb = static_cast<unsigned>((static_cast<long long>(M) + kBlock - 1) / kBlock);
+  if (bin_markers_.size() == 0) {  // allocated on first use: one int per lattice node
+    bin_markers_.resize(ibm::bin_count(g_));
+    RBC_CUDA_CHECK(cudaMemset(bin_markers_.data(), 0, bin_markers_.size() * sizeof(int)));
+  }
   if (M > 0) {
     count_and_max<<<nb, kBlock>>>(d_X, d_F, M, g_, bin_markers_.data(), most_.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
-  finish<<<1, 1>>>(g_, most_.data(), scale_.data());
-  RBC_CUDA_CHECK_LAUNCH();
+  finish();
   if (M > 0) {
     clear_bins<<<nb, kBlock>>>(d_X, M, g_, bin_markers_.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
+}
+
+void DeviceFixedScale::finish() {
+  finish_kernel<<<1, 1>>>(g_, most_.data(), scale_.data());
+  RBC_CUDA_CHECK_LAUNCH();
 }
 
 ibm::FixedScale DeviceFixedScale::download() const {

@@ -17,12 +17,17 @@ class DeviceFixedScale {
   explicit DeviceFixedScale(const Grid& g);
   // Queue the scale of markers d_X with forces d_F (device pointers, M >= 0).
   void compute(const Vec3* d_X, const Vec3* d_F, int M);
+  // For a caller that bins the markers itself (gpu/gpu_tiled_spreading.cu): it atomicMax-es
+  // the most markers in one bin into maxima()[0] and the bits of max |F_m,a| into maxima()[1]
+  // (reduce_maxima), then finish() makes the scale and zeroes the maxima.
+  unsigned long long* maxima() { return most_.data(); }
+  void finish();
   const ibm::FixedScale* device() const { return scale_.data(); }
   ibm::FixedScale download() const;  // synchronises (tests)
 
  private:
   Grid g_;
-  DeviceBuffer<int> bin_markers_;            // per bin; zero between calls
+  DeviceBuffer<int> bin_markers_;            // per bin, zero between calls (compute() only)
   DeviceBuffer<unsigned long long> most_;    // [0]: most markers in a bin, [1]: bits of Fmax
   DeviceBuffer<ibm::FixedScale> scale_;
 };

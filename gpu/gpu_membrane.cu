@@ -239,14 +239,18 @@ __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3
   Vec3 *d = w.d + c * m.nn, *g = w.g + c * m.nn, *x0 = w.x0 + c * m.nn;
 
   double V = block_volume(m, xc, sh);
-  block_volume_gradient(m, xc, d, sh);
-  for (int i = threadIdx.x; i < m.nn; i += blockDim.x) x0[i] = xc[i];
-  __syncthreads();
   double s = 0.0;  // the same value in every thread
   int it = 0;
   while (fabs(V / V0 - 1.0) > rel_tol && it < max_iter) {
-    block_volume_gradient(m, xc, g, sh);
-    const double dVds = cell_sum<double>(m.nn, [g, d](int i) { return dot(g[i], d[i]); }, sh);
+    if (it == 0) {  // d and the start, only for a cell that iterates; at s = 0 the gradient is d
+      block_volume_gradient(m, xc, d, sh);
+      for (int i = threadIdx.x; i < m.nn; i += blockDim.x) x0[i] = xc[i];
+      __syncthreads();
+    } else {
+      block_volume_gradient(m, xc, g, sh);
+    }
+    const Vec3* gi = it == 0 ? d : g;
+    const double dVds = cell_sum<double>(m.nn, [gi, d](int i) { return dot(gi[i], d[i]); }, sh);
     s -= (V - V0) / dVds;  // Newton step on V(s) = V0
     for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + s * d[i];
     __syncthreads();

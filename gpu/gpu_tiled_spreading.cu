@@ -15,6 +15,7 @@
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/device_fixed_scale.hpp"
+#include "gpu/fixed_scale_maxima.cuh"
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "gpu/stage_clock.cuh"
 
@@ -27,19 +28,27 @@ constexpr int kTileThreads = 256;
 static_assert(kMaxSegments <= 2 * kTileThreads, "two candidate segments per thread");
 
 // Step 1: per marker its stencil, its bin and its rank in the bin (the count so far); the
-// tiles its stencil touches are marked active.
-__global__ void stencils(const Vec3* __restrict__ X, int M, Grid g, TileGrid t, TileStencil* __restrict__ st,
-                         unsigned* __restrict__ bin, int* __restrict__ rank, int* __restrict__ count,
-                         unsigned char* __restrict__ active) {
+// tiles its stencil touches are marked active. The fixed-point scale's maxima come with it:
+// rank + 1 is a count its bin reached, and |F_m|_inf (gpu/fixed_scale_maxima.cuh).
+__global__ void __launch_bounds__(256)
+    stencils(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, Grid g, TileGrid t,
+             TileStencil* __restrict__ st, unsigned* __restrict__ bin, int* __restrict__ rank, int* __restrict__ count,
+             unsigned char* __restrict__ active, unsigned long long* __restrict__ most) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
-  if (m >= M) return;
-  const MarkerStencil ms = marker_stencil(X[m]);
-  const TileStencil o = tile_stencil(ms, g);
-  st[m] = o;
-  const unsigned b = static_cast<unsigned>(stencil_bin(ms, g));
-  bin[m] = b;
-  rank[m] = atomicAdd(count + b, 1);
-  for_each_touched_tile(o, g, t, [active](int tile) { active[tile] = 1; });
+  unsigned long long c = 0, a = 0;
+  if (m < M) {
+    const MarkerStencil ms = marker_stencil(X[m]);
+    const TileStencil o = tile_stencil(ms, g);
+    st[m] = o;
+    const unsigned b = static_cast<unsigned>(stencil_bin(ms, g));
+    bin[m] = b;
+    const int r = atomicAdd(count + b, 1);
+    rank[m] = r;
+    c = static_cast<unsigned long long>(r) + 1;
+    a = static_cast<unsigned long long>(__double_as_longlong(max_abs_component(F[m])));
+    for_each_touched_tile(o, g, t, [active](int tile) { active[tile] = 1; });
+  }
+  reduce_scale_maxima(c, a, most);
 }
 
 // Step 3: markers into bin order (within a bin in arrival order: the sums are exact), and the
@@ -78,23 +87,50 @@ __global__ void compact(unsigned char* __restrict__ active, int n, int* __restri
   list[atomicAdd(count, 1)] = i;
 }
 
+// The tile's shared fixed-point accumulator, 3 x kTileNodes sums: 64-bit words, or each sum as
+// two 32-bit words with the carry (core/ibm/fixed_point_force.hpp: on Hopper a 64-bit shared
+// atomicAdd compiles to a compare-and-swap loop, a 32-bit one to one instruction).
+template <SharedAccumulator A>
+struct TileAccumulator;
+
+template <>
+struct TileAccumulator<SharedAccumulator::u64> {
+  unsigned long long w[3 * kTileNodes];
+  __device__ void clear(int i) { w[i] = 0; }
+  __device__ void add(int i, std::uint64_t q) { atomicAdd(w + i, static_cast<unsigned long long>(q)); }
+  __device__ std::uint64_t sum(int i) const { return w[i]; }
+};
+
+template <>
+struct TileAccumulator<SharedAccumulator::split32> {
+  unsigned lo[3 * kTileNodes], hi[3 * kTileNodes];
+  __device__ void clear(int i) { lo[i] = 0, hi[i] = 0; }
+  __device__ void add(int i, std::uint64_t q) {
+    const SplitWords p = split_words(q);
+    const unsigned h = p.hi + (p.lo ? carry_out(atomicAdd(lo + i, p.lo), p.lo) : 0u);
+    if (h) atomicAdd(hi + i, h);
+  }
+  __device__ std::uint64_t sum(int i) const { return join_words(lo[i], hi[i]); }
+};
+
 // Step 5: one block per active tile (blocks beyond *n return). The candidate segments
 // (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
 // candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
 // block writes every node of the tile.
+template <SharedAccumulator A>
 __global__ void __launch_bounds__(kTileThreads)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                  const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
   using Scan = cub::BlockScan<int, kTileThreads>;
-  __shared__ unsigned long long acc[3 * kTileNodes];
+  __shared__ TileAccumulator<A> acc;
   __shared__ int seg_first[kMaxSegments], seg_pos[kMaxSegments];
   __shared__ typename Scan::TempStorage scan_tmp;
   if (static_cast<int>(blockIdx.x) >= *n) return;
   const TileBox b = tile_box(t, g, list[blockIdx.x]);
   const TileCandidates c = tile_candidates(b, g);
   const int ns = c.segments();
-  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc[i] = 0;
+  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc.clear(i);
   int first[2] = {0, 0}, len[2] = {0, 0}, pos[2], total = 0;
   for (int j = 0; j < 2; ++j) {
     const int s = 2 * static_cast<int>(threadIdx.x) + j;
@@ -125,9 +161,9 @@ __global__ void __launch_bounds__(kTileThreads)
     const Vec3 Fm = F[m];
     for_each_entry_in_tile(s, r, [&](int l, double D) {
       const FixedForce q = quantized_contribution(D, Fm, sc);
-      atomicAdd(acc + l, static_cast<unsigned long long>(q.x));
-      atomicAdd(acc + kTileNodes + l, static_cast<unsigned long long>(q.y));
-      atomicAdd(acc + 2 * kTileNodes + l, static_cast<unsigned long long>(q.z));
+      acc.add(l, q.x);
+      acc.add(kTileNodes + l, q.y);
+      acc.add(2 * kTileNodes + l, q.z);
     });
   }
   __syncthreads();
@@ -136,9 +172,9 @@ __global__ void __launch_bounds__(kTileThreads)
     const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
     if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
     const std::size_t nd = g.index(x, y, z);
-    field[nd] = dequantize(static_cast<std::uint64_t>(acc[l]), sc);
-    field[N + nd] = dequantize(static_cast<std::uint64_t>(acc[kTileNodes + l]), sc);
-    field[2 * N + nd] = dequantize(static_cast<std::uint64_t>(acc[2 * kTileNodes + l]), sc);
+    field[nd] = dequantize(acc.sum(l), sc);
+    field[N + nd] = dequantize(acc.sum(kTileNodes + l), sc);
+    field[2 * N + nd] = dequantize(acc.sum(2 * kTileNodes + l), sc);
   }
 }
 
@@ -152,12 +188,14 @@ struct GpuTiledSpreader::Impl {
   TileGrid t;
   std::size_t nbins;
   DeviceFixedScale scale;
-  StageClock<5> clock;  // phases (set_phase_timing)
+  StageClock<4> clock;  // phases (set_phase_timing)
   DeviceBuffer<TileStencil> st;
   DeviceBuffer<unsigned> bin;
   DeviceBuffer<int> rank, sorted, count, start, list, prev_list, n, prev_n;
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
+  SharedAccumulator accumulator = SharedAccumulator::split32;
+  int last_M = -1;        // markers of the last call (marker_order)
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -200,14 +238,13 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
     for (DeviceBuffer<int>* b : {&s.rank, &s.sorted}) b->resize(M);
   }
   s.clock.begin(0);
-  s.scale.compute(d_X, d_F, M);
-  s.clock.next(0);
   if (M > 0) {
-    stencils<<<blocks(M, 256), 256>>>(d_X, M, g, s.t, s.st.data(), s.bin.data(), s.rank.data(), s.count.data(),
-                                       s.active.data());
+    stencils<<<blocks(M, 256), 256>>>(d_X, d_F, M, g, s.t, s.st.data(), s.bin.data(), s.rank.data(),
+                                       s.count.data(), s.active.data(), s.scale.maxima());
     RBC_CUDA_CHECK_LAUNCH();
   }
-  s.clock.next(1);
+  s.scale.finish();
+  s.clock.next(0);
   std::size_t temp_bytes = s.temp.size();
   RBC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), temp_bytes, s.count.data(), s.start.data(),
                                                static_cast<int>(s.nbins + 1)));
@@ -215,17 +252,22 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
     place<<<blocks(M, 256), 256>>>(s.bin.data(), s.rank.data(), M, s.start.data(), s.count.data(), s.sorted.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
-  s.clock.next(2);
+  s.clock.next(1);
   zero_stale<<<nt, kTileThreads>>>(s.prev_list.data(), s.prev_n.data(), s.active.data(), g, s.t, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   RBC_CUDA_CHECK(cudaMemsetAsync(s.n.data(), 0, sizeof(int)));
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
-  s.clock.next(3);
-  tile_scatter<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(),
-                                     d_F, s.scale.device(), d_field);
+  s.clock.next(2);
+  if (s.accumulator == SharedAccumulator::split32)
+    tile_scatter<SharedAccumulator::split32><<<nt, kTileThreads>>>(
+        s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F, s.scale.device(), d_field);
+  else
+    tile_scatter<SharedAccumulator::u64><<<nt, kTileThreads>>>(
+        s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
-  s.clock.end(4);
+  s.clock.end(3);
+  s.last_M = M;
   std::swap(s.list, s.prev_list);
   std::swap(s.n, s.prev_n);
 }
@@ -236,13 +278,20 @@ void GpuTiledSpreader::set_phase_timing(bool on) {
 }
 
 std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
-  static const char* const names[5] = {"fixed-point scale", "stencils, bin counts, tiles marked",
-                                       "scan of bin counts + placement", "zero stale tiles + compact",
-                                       "scatter per active tile"};
+  static const char* const names[4] = {"stencils, bins, tiles marked, scale", "scan of bin counts + placement",
+                                       "zero stale tiles + compact", "scatter per active tile"};
   std::vector<Phase> out;
-  for (int k = 0; k < 5; ++k) out.push_back({names[k], d_->clock.total(k)});
+  for (int k = 0; k < 4; ++k) out.push_back({names[k], d_->clock.total(k)});
   return out;
 }
+
+void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
+
+const int* GpuTiledSpreader::marker_order(int M) const {
+  return M > 0 && M == d_->last_M ? d_->sorted.data() : nullptr;
+}
+
+ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
 
 void GpuTiledSpreader::spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
                                      std::vector<double>& field) {

@@ -3,9 +3,9 @@
 // bit, f(x_n) = sum_m F_m D(x_n - X_m) in fixed point (core/ibm/fixed_point_force.hpp), without
 // sorting the 64 M contributions and without global atomics on the field (the logic,
 // host and device, is core/ibm/tiled_scatter.hpp):
-//   0. the fixed-point scale (DeviceFixedScale: max |F| and the most markers in one bin);
 //   1. per marker: its stencil and bin (its first node), its rank in the bin (an atomic count);
-//      the 8^3 tiles its stencil touches are marked active;
+//      the 8^3 tiles its stencil touches are marked active; the maxima of the fixed-point
+//      scale (the most markers in one bin, max |F|) come with it;
 //   2. an exclusive scan of the bin counts, and the markers placed in bin order;
 //   3. nodes of tiles active at the previous call but not now are zeroed;
 //   4. one block per active tile: its candidates (a few runs of binned markers) add their
@@ -17,10 +17,15 @@
 #include <memory>
 #include <vector>
 
+#include "core/ibm/fixed_point_force.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/vec3.hpp"
 
 namespace rbc::gpu {
+
+// The tile's shared accumulator: 64-bit words, or two 32-bit words per sum (the default; the
+// same bits, decision 39). A benchmark switch.
+enum class SharedAccumulator { u64, split32 };
 
 class GpuTiledSpreader {
  public:
@@ -42,6 +47,16 @@ class GpuTiledSpreader {
   };
   void set_phase_timing(bool on);
   std::vector<Phase> phase_times() const;
+
+  void set_shared_accumulator(SharedAccumulator a);
+
+  // The markers in bin order after the last spread() of M markers (device pointer; nullptr if
+  // the last call had another M): a permutation of 0..M-1 that keeps neighbours together, for
+  // the node update (DeviceCellSystem::advect).
+  const int* marker_order(int M) const;
+
+  // The fixed-point scale of the last call (synchronises; tests).
+  ibm::FixedScale last_scale() const;
 
   // Host wrapper (tests): field resized to 3 * nodes, whole field zeroed first.
   void spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field);

@@ -61,12 +61,17 @@ VolumeRestoreResult restore_volume(const membrane::MembraneReference& ref, Vec3*
   double V = cell_volume(ref.mesh, x);
   r.relative_error_before = V / V0 - 1.0;
   std::vector<Vec3> d, g;  // fixed direction d = dV/dx at the start; g = dV/dx at x + s d
-  cell_volume_gradient(ref, x, d);
-  const std::vector<Vec3> x_start(x, x + nn);
+  std::vector<Vec3> x_start;
   double s = 0.0;
   while (std::fabs(V / V0 - 1.0) > rel_tol && r.iterations < max_iter) {
-    cell_volume_gradient(ref, x, g);
-    const double dVds = lane_sum<double>(nn, [&](int i) { return dot(g[i], d[i]); });
+    if (r.iterations == 0) {  // only a cell that iterates needs them; at s = 0, g = d
+      cell_volume_gradient(ref, x, d);
+      x_start.assign(x, x + nn);
+    } else {
+      cell_volume_gradient(ref, x, g);
+    }
+    const std::vector<Vec3>& gs = r.iterations == 0 ? d : g;
+    const double dVds = lane_sum<double>(nn, [&](int i) { return dot(gs[i], d[i]); });
     s -= (V - V0) / dVds;  // Newton step on V(s) = V0
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < nn; ++i) x[i] = x_start[i] + s * d[i];

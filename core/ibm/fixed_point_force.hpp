@@ -112,6 +112,28 @@ RBC_HD_INLINE Vec3 dequantize(const FixedForce& q, const FixedScale& s) {
   return {dequantize(q.x, s), dequantize(q.y, s), dequantize(q.z, s)};
 }
 
+// A fixed-point sum held as two 32-bit words (lo, hi), for a GPU whose 64-bit shared-memory
+// atomic add is a compare-and-swap loop while the 32-bit one is a single instruction
+// (gpu/gpu_tiled_spreading.cu). Adding q = q_hi 2^32 + q_lo adds q_lo to lo (mod 2^32); the
+// carry out of that add follows from lo's value just before it (what the atomic returns), and
+// hi gets q_hi + carry (mod 2^32). The pair then holds the sum mod 2^64 exactly, in any order.
+struct SplitWords {
+  std::uint32_t lo = 0, hi = 0;
+};
+
+RBC_HD_INLINE SplitWords split_words(std::uint64_t q) {
+  return {static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(q >> 32)};
+}
+
+// 1 when lo_before + add wraps past 2^32.
+RBC_HD_INLINE std::uint32_t carry_out(std::uint32_t lo_before, std::uint32_t add) {
+  return static_cast<std::uint32_t>(lo_before + add) < add ? 1u : 0u;
+}
+
+RBC_HD_INLINE std::uint64_t join_words(std::uint32_t lo, std::uint32_t hi) {
+  return (static_cast<std::uint64_t>(hi) << 32) | lo;
+}
+
 // |F_m|_inf = max_a |F_m,a|, NaN if a component is NaN. The scale takes the maximum over the
 // markers (any order gives the same value); an inf or NaN makes it non-finite (fixed_scale).
 RBC_HD_INLINE double max_abs_component(Vec3 F) {

@@ -298,21 +298,54 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   Worst w;
   std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
   grids.push_back({70, 40, 60});
-  for (const Grid& g : grids)
-    for (int M : {1, 7, 1001, 5000}) {
+  for (const gpu::SharedAccumulator acc : {gpu::SharedAccumulator::split32, gpu::SharedAccumulator::u64})
+    for (const Grid& g : grids)
+      for (int M : {1, 7, 1001, 5000}) {
+        gpu::GpuTiledSpreader tiled(g);
+        tiled.set_shared_accumulator(acc);
+        gpu::GpuImmersedBoundary ib(g);
+        const auto X = markers(g, M, 21u + M);
+        const auto F = random_vectors(X.size(), 1.0, 22u + M);
+        std::vector<double> fr, ft, fg;
+        reference::ForceSpreader sp(g);
+        fr.assign(3 * g.nodes(), 0.0);
+        sp.spread(X, F, fr);
+        tiled.spread_forces(X, F, ft);
+        ib.spread_forces(X, F, fg);
+        const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32");
+        const auto d = test::compare(ft, fr);
+        w.add(d);
+        expect_agree(d, "tiled spreading " + at);
+        EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << at;
+        EXPECT_EQ(tiled.last_scale().e, sp.last_scale().e) << "fused scale, " << at;
+      }
+  // The fused scale (maxima taken in the stencil pass): a pile-up of 600 markers in one bin
+  // (the bin count sets e), and non-finite forces (NaN field at the touched nodes).
+  {
+    const Grid g{20, 14, 18};
+    std::vector<Vec3> X(600, Vec3{5.3, 6.6, 7.1});
+    const auto F = random_vectors(X.size(), 1.0, 31);
+    for (const double bad : {1.0, static_cast<double>(NAN), HUGE_VAL}) {
+      std::vector<Vec3> Fb = F;
+      Fb[300].z *= bad;
+      reference::ForceSpreader sp(g);
+      std::vector<double> fr(3 * g.nodes()), ft;
+      sp.spread(X, Fb, fr);
       gpu::GpuTiledSpreader tiled(g);
-      gpu::GpuImmersedBoundary ib(g);
-      const auto X = markers(g, M, 21u + M);
-      const auto F = random_vectors(X.size(), 1.0, 22u + M);
-      std::vector<double> fr, ft, fg;
-      reference::spread_forces(g, X, F, fr);
-      tiled.spread_forces(X, F, ft);
-      ib.spread_forces(X, F, fg);
-      const auto d = test::compare(ft, fr);
-      w.add(d);
-      expect_agree(d, "tiled spreading " + label(g, M));
-      EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << label(g, M);
+      tiled.spread_forces(X, Fb, ft);
+      const ibm::FixedScale s = tiled.last_scale();
+      EXPECT_EQ(s.finite, sp.last_scale().finite) << "pile-up, factor " << bad;
+      if (s.finite) EXPECT_EQ(s.e, sp.last_scale().e) << "pile-up";
+      ASSERT_EQ(ft.size(), fr.size());
+      std::size_t differ = 0, nans = 0;
+      for (std::size_t i = 0; i < ft.size(); ++i) {
+        nans += std::isnan(fr[i]);
+        differ += std::isnan(ft[i]) != std::isnan(fr[i]) || (!std::isnan(fr[i]) && ft[i] != fr[i]);
+      }
+      EXPECT_EQ(differ, 0u) << "pile-up, factor " << bad;
+      EXPECT_EQ(nans > 0, bad != 1.0) << "NaN exactly where the reference has it";
     }
+  }
   const Grid g{17, 11, 13};
   gpu::GpuTiledSpreader tiled(g);
   gpu::DeviceBuffer<double> field;

@@ -136,6 +136,42 @@ TEST(FixedPoint, SumsAreOrderFree) {
   std::printf("[fixed] 5000 terms: fixed-point sum %.17g in every order; double sums %.17g, %.17g\n", forward, d1, d2);
 }
 
+// The split accumulator (two 32-bit words, the GPU tile's shared memory): adds of the same
+// contributions in any order, with the carry taken from lo's value before each add as an atomic
+// returns it, give the 64-bit sum exactly. Values near +-2^62 and lo words near 2^32 make
+// carries and borrows in almost every add (so a dropped carry would show).
+TEST(FixedPoint, SplitWordSumsEqualTheirSixtyFourBitSum) {
+  std::mt19937_64 rng(5);
+  std::vector<std::uint64_t> q(20000);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::int64_t mag = static_cast<std::int64_t>(rng() >> (2 + i % 60));  // 2^2 .. 2^62 scales
+    const std::int64_t lo_heavy = static_cast<std::int64_t>(0xffffffffu - (rng() & 0xff));
+    const std::int64_t v = (i % 3 == 0) ? lo_heavy : mag;
+    q[i] = static_cast<std::uint64_t>(rng() & 1 ? v : -v);
+  }
+  std::uint64_t want = 0;
+  for (std::uint64_t a : q) want += a;
+  int carries = 0;
+  for (int k = 0; k < 4; ++k) {
+    SplitWords acc;
+    for (std::uint64_t a : q) {
+      const SplitWords w = split_words(a);
+      const std::uint32_t before = acc.lo;  // what atomicAdd(lo, w.lo) returns
+      acc.lo += w.lo;
+      const std::uint32_t c = carry_out(before, w.lo);
+      carries += static_cast<int>(c);
+      acc.hi += w.hi + c;
+    }
+    EXPECT_EQ(join_words(acc.lo, acc.hi), want) << "order " << k;
+    std::shuffle(q.begin(), q.end(), rng);
+  }
+  EXPECT_GT(carries, 4 * 5000) << "the test must exercise the carry";
+  EXPECT_EQ(join_words(0xffffffffu, 0x7fffffffu), 0x7fffffffffffffffull);
+  EXPECT_EQ(carry_out(0xffffffffu, 1u), 1u);
+  EXPECT_EQ(carry_out(0xfffffffeu, 1u), 0u);
+  EXPECT_EQ(carry_out(5u, 0u), 0u);
+}
+
 // The spread field against exact sums, within the bound per node (bulk, walls and seams), and
 // the error in units of Fmax (a double sum of ~15 terms of size ~0.1 Fmax rounds by ~1e-17 Fmax).
 TEST(FixedPoint, SpreadFieldWithinBoundOfExactSum) {
