@@ -111,10 +111,10 @@ void GpuImmersedBoundary::interpolate(const Vec3* d_u, WallSpeeds walls, const V
 }
 
 void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
-                                  Vec3* d_X, int M, const int* d_order) {
+                                  Vec3* d_X, int M) {
   if (M <= 0) return;
   const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom};
-  k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M, d_order);
+  k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
 }
 

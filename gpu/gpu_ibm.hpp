@@ -60,10 +60,7 @@ class GpuImmersedBoundary {
   void spread_atomic(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear = Clear::touched);
 
   // d_X[m] <- Euler or RK4 update on the frozen field d_u (advance_position, same stages).
-  // d_order: optional permutation of 0..M-1 giving the markers' order over the threads
-  // (GpuTiledSpreader::marker_order); it changes the speed, not the result.
-  void advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M,
-               const int* d_order = nullptr);
+  void advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M);
 
   // ---- host wrappers (tests; same semantics and checks as the reference functions) --------
   // = reference::interpolate_velocities (throws as check_markers_in_channel); u is SoA as there

@@ -195,7 +195,7 @@ struct GpuTiledSpreader::Impl {
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
   SharedAccumulator accumulator = SharedAccumulator::split32;
-  int last_M = -1;        // markers of the last call (marker_order)
+  int last_M = -1;        // markers of the last call (bins)
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -287,8 +287,8 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
 
-const int* GpuTiledSpreader::marker_order(int M) const {
-  return M > 0 && M == d_->last_M ? d_->sorted.data() : nullptr;
+GpuTiledSpreader::Bins GpuTiledSpreader::bins() const {
+  return {d_->start.data(), d_->sorted.data(), d_->last_M < 0 ? 0 : d_->last_M};
 }
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }

@@ -38,14 +38,11 @@ interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bot
 
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
 // reference/ibm_node_update.cpp. In place: each thread reads and writes only its marker.
-// Thread i takes marker order[i] (a permutation that keeps neighbours in a warp, so their
-// stencils share cache lines), or marker i when order is null; either way the same bits.
 __global__ void __launch_bounds__(kMarkerBlock)
 advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
-        int M, const int* __restrict__ order) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= M) return;
-  const int m = order ? order[i] : i;
+                int M) {
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m >= M) return;
   X[m] = ibm::advance_position(X[m], dt, integrator, vel);
 }
 

@@ -46,8 +46,11 @@ RBC_HD_INLINE Vec3 interpolate_velocity_at(const NodeVelocity& u_at, const Grid&
   const MarkerStencil st = marker_stencil(X);
   const StencilRows r = stencil_rows(st, g);  // entries in ascending k, as stencil_node
   Vec3 v{0, 0, 0};
+  RBC_UNROLL
   for (int kz = 0; kz < 4; ++kz)
+    RBC_UNROLL
     for (int ky = 0; ky < 4; ++ky) {
+      RBC_UNROLL
       for (int kx = 0; kx < 4; ++kx) {
         const double D = stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
         const Vec3 un = u_at(r.x[kx], r.y[ky], r.z[kz]);
