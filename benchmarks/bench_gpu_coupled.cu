@@ -157,6 +157,8 @@ int main(int argc, char** argv) {
   cells.set_shared_accumulator(gpu::SharedAccumulator::u64);
   const auto [ms_tiled_u64, st_u64] = measure(Spreading::tiled, "tiles, 64-bit shared accumulator");
   cells.set_shared_accumulator(gpu::SharedAccumulator::split32);
+  cells.set_tiled_node_update(true, 256);
+  const auto [ms_tiled_256, st_256] = measure(Spreading::tiled, "tiles, node update 256 threads per tile");
   cells.set_tiled_node_update(false);
   const auto [ms_tiled_mesh, st_mesh] = measure(Spreading::tiled, "tiles, node update a thread per marker");
   cells.set_tiled_node_update(true);
@@ -204,6 +206,7 @@ int main(int argc, char** argv) {
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "  same, node update 256 per tile", ms_tiled_256, ms_tiled_256 / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, node update per marker", ms_tiled_mesh, ms_tiled_mesh / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
@@ -225,8 +228,9 @@ int main(int argc, char** argv) {
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);
   std::printf("  %-22s %9.4f ms (tiles, split accumulator) against %9.4f ms (64-bit accumulator)\n",
               "A/B: spreading", stl.spreading / K, st_u64.spreading / static_cast<double>(st_u64.steps));
-  std::printf("  %-22s %9.4f ms (tiles, shared box) against %9.4f ms (thread per marker)\n", "A/B: node update",
-              stl.node_update / K, st_mesh.node_update / static_cast<double>(st_mesh.steps));
+  std::printf("  %-22s %9.4f ms (tiles, shared box, 128 threads), %9.4f ms (256 threads), %9.4f ms (thread per "
+              "marker, mesh order)\n", "A/B: node update", stl.node_update / K,
+              st_256.node_update / static_cast<double>(st_256.steps), st_mesh.node_update / static_cast<double>(st_mesh.steps));
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);

@@ -250,7 +250,10 @@ void DeviceCellSystem::set_tiled_spreading(bool on) {
   if (!on) d_->tiled.reset();
 }
 
-void DeviceCellSystem::set_tiled_node_update(bool on) { d_->tiled_update = on; }
+void DeviceCellSystem::set_tiled_node_update(bool on, int block_threads) {
+  d_->tiled_update = on;
+  d_->tile_update.set_block_threads(block_threads);
+}
 
 void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {
   d_->accumulator = a;

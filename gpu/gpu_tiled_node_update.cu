@@ -1,6 +1,8 @@
 // Node update by tiles (gpu/gpu_tiled_node_update.hpp; logic core/ibm/velocity_box.hpp).
 #include <cub/block/block_scan.cuh>
 
+#include <stdexcept>
+
 #include "core/ibm/node_update.hpp"
 #include "core/ibm/tiled_scatter.hpp"
 #include "core/ibm/velocity_box.hpp"
@@ -12,17 +14,19 @@ namespace rbc::gpu {
 namespace {
 
 using namespace rbc::ibm;
-constexpr int kThreads = 128;
 constexpr int kMaxOwnSegments = (kTileEdge - kBinRowLow) * kTileEdge;  // lowest tile: 11 x 8 rows
-static_assert(kMaxOwnSegments <= kThreads, "one own segment per thread");
 constexpr std::size_t kBoxBytes = kBoxNodes * sizeof(Vec3);  // 52.7 kB: dynamic shared memory
 
 // One block per tile: its own markers' segments laid end to end (block scan); if it has any,
 // the box is loaded (consecutive threads, consecutive x), then each thread moves markers.
-__global__ void __launch_bounds__(kThreads)
+// 128 threads: 168 registers, 3 blocks per SM; 256 threads: capped at 128 registers (some
+// spills), 2 blocks per SM. The 52.7 kB box allows 4 blocks. A benchmark picks (docs/gpu.md).
+template <int kThreads>
+__global__ void __launch_bounds__(kThreads, kThreads == 256 ? 2 : 1)
     tile_advance(Grid g, TileGrid t, const int* __restrict__ start, const int* __restrict__ sorted,
                  const Vec3* __restrict__ u, double wall_top, double wall_bottom, NodeIntegrator integrator,
                  double dt, Vec3* __restrict__ X) {
+  static_assert(kMaxOwnSegments <= kThreads, "one own segment per thread");
   using Scan = cub::BlockScan<int, kThreads>;
   extern __shared__ Vec3 box[];
   __shared__ int seg_first[kMaxOwnSegments], seg_pos[kMaxOwnSegments];
@@ -47,13 +51,8 @@ __global__ void __launch_bounds__(kThreads)
   __syncthreads();
   const BoxLatticeVelocity vel{box_velocity(box, u, g, b), wall_top, wall_bottom};
   for (int ci = threadIdx.x; ci < total; ci += kThreads) {
-    int lo = 0, hi = ns - 1;  // the last segment starting at or before ci
-    while (lo < hi) {
-      const int mid = (lo + hi + 1) / 2;
-      if (seg_pos[mid] <= ci) lo = mid;
-      else hi = mid - 1;
-    }
-    const int m = sorted[seg_first[lo] + (ci - seg_pos[lo])];
+    const int k = segment_at(seg_pos, ns, ci);
+    const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
     X[m] = advance_position(X[m], dt, integrator, vel);
   }
 }
@@ -61,8 +60,15 @@ __global__ void __launch_bounds__(kThreads)
 }  // namespace
 
 GpuTiledNodeUpdate::GpuTiledNodeUpdate(const Grid& g) : g_(g) {
-  RBC_CUDA_CHECK(cudaFuncSetAttribute(tile_advance, cudaFuncAttributeMaxDynamicSharedMemorySize,
+  RBC_CUDA_CHECK(cudaFuncSetAttribute(tile_advance<128>, cudaFuncAttributeMaxDynamicSharedMemorySize,
                                       static_cast<int>(kBoxBytes)));
+  RBC_CUDA_CHECK(cudaFuncSetAttribute(tile_advance<256>, cudaFuncAttributeMaxDynamicSharedMemorySize,
+                                      static_cast<int>(kBoxBytes)));
+}
+
+void GpuTiledNodeUpdate::set_block_threads(int n) {
+  if (n != 128 && n != 256) throw std::invalid_argument("GpuTiledNodeUpdate: threads per block must be 128 or 256");
+  threads_ = n;
 }
 GpuTiledNodeUpdate::~GpuTiledNodeUpdate() = default;
 
@@ -70,8 +76,12 @@ void GpuTiledNodeUpdate::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrat
                                  const GpuTiledSpreader::Bins& bins) {
   if (bins.M <= 0) return;
   const TileGrid t = tile_grid(g_);
-  tile_advance<<<t.count(), kThreads, kBoxBytes>>>(g_, t, bins.start, bins.sorted, d_u, walls.top, walls.bottom,
-                                                   integrator, dt, d_X);
+  if (threads_ == 256)
+    tile_advance<256><<<t.count(), 256, kBoxBytes>>>(g_, t, bins.start, bins.sorted, d_u, walls.top, walls.bottom,
+                                                     integrator, dt, d_X);
+  else
+    tile_advance<128><<<t.count(), 128, kBoxBytes>>>(g_, t, bins.start, bins.sorted, d_u, walls.top, walls.bottom,
+                                                     integrator, dt, d_X);
   RBC_CUDA_CHECK_LAUNCH();
 }
 

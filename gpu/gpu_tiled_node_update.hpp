@@ -27,8 +27,12 @@ class GpuTiledNodeUpdate {
   void advance(const Vec3* d_u, WallSpeeds walls, ibm::NodeIntegrator integrator, double dt, Vec3* d_X,
                const GpuTiledSpreader::Bins& bins);
 
+  // Threads per tile block, 128 (default) or 256 (a benchmark switch; same results).
+  void set_block_threads(int n);
+
  private:
   Grid g_;
+  int threads_ = 128;
 };
 
 }  // namespace rbc::gpu

@@ -148,13 +148,8 @@ __global__ void __launch_bounds__(kTileThreads)
   __syncthreads();
   const FixedScale sc = *scale;
   for (int ci = threadIdx.x; ci < total; ci += kTileThreads) {
-    int lo = 0, hi = ns - 1;  // the last segment starting at or before ci
-    while (lo < hi) {
-      const int mid = (lo + hi + 1) / 2;
-      if (seg_pos[mid] <= ci) lo = mid;
-      else hi = mid - 1;
-    }
-    const int m = sorted[seg_first[lo] + (ci - seg_pos[lo])];
+    const int k = segment_at(seg_pos, ns, ci);
+    const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
     const TileStencil s = st[m];
     const TileRowMasks r = tile_row_masks(s, g, b);
     if (!(r.x && r.y && r.z)) continue;

@@ -120,6 +120,19 @@ RBC_HD_INLINE void candidate_segment(const TileCandidates& c, const Grid& g, int
   last_bin = bin_index(g, c.x.hi[xr], fy, fz);
 }
 
+// Segments laid end to end (pos[s]: the first position of segment s, ascending; empty
+// segments share their successor's pos): the segment holding position ci, the last s with
+// pos[s] <= ci (binary search).
+RBC_HD_INLINE int segment_at(const int* pos, int ns, int ci) {
+  int lo = 0, hi = ns - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (pos[mid] <= ci) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
 // ---- one candidate's entries in the tile -----------------------------------------------------
 
 // i + k wrapped, for i in [0, n) and k in 0..3 (no division).
