@@ -22,7 +22,7 @@ constexpr std::size_t kBoxBytes = kBoxNodes * sizeof(Vec3);  // 52.7 kB: dynamic
 // 128 threads: 168 registers, 3 blocks per SM; 256 threads: capped at 128 registers (some
 // spills), 2 blocks per SM. The 52.7 kB box allows 4 blocks. A benchmark picks (docs/gpu.md).
 template <int kThreads>
-__global__ void __launch_bounds__(kThreads, kThreads == 256 ? 2 : 1)
+__global__ void __launch_bounds__(kThreads, kThreads == 256 ? 2 : 3)
     tile_advance(Grid g, TileGrid t, const int* __restrict__ start, const int* __restrict__ sorted,
                  const Vec3* __restrict__ u, double wall_top, double wall_bottom, NodeIntegrator integrator,
                  double dt, Vec3* __restrict__ X) {
