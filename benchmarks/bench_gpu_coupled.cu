@@ -151,17 +151,11 @@ int main(int argc, char** argv) {
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
   const double K = static_cast<double>(stl.steps);
-  // Same-process A/B of the two benchmark switches (same results): the tiles' 64-bit shared
-  // accumulator instead of the split one, and the node update a thread per marker (mesh order)
-  // instead of by tiles.
+  // Same-process A/B of the benchmark switch (same results): the tiles' 64-bit shared
+  // accumulator (a compare-and-swap loop on Hopper) instead of the split one.
   cells.set_shared_accumulator(gpu::SharedAccumulator::u64);
   const auto [ms_tiled_u64, st_u64] = measure(Spreading::tiled, "tiles, 64-bit shared accumulator");
   cells.set_shared_accumulator(gpu::SharedAccumulator::split32);
-  cells.set_tiled_node_update(true, 256);
-  const auto [ms_tiled_256, st_256] = measure(Spreading::tiled, "tiles, node update 256 threads per tile");
-  cells.set_tiled_node_update(false);
-  const auto [ms_tiled_mesh, st_mesh] = measure(Spreading::tiled, "tiles, node update a thread per marker");
-  cells.set_tiled_node_update(true);
   const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
@@ -206,8 +200,6 @@ int main(int argc, char** argv) {
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, node update 256 per tile", ms_tiled_256, ms_tiled_256 / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, node update per marker", ms_tiled_mesh, ms_tiled_mesh / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -228,9 +220,6 @@ int main(int argc, char** argv) {
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);
   std::printf("  %-22s %9.4f ms (tiles, split accumulator) against %9.4f ms (64-bit accumulator)\n",
               "A/B: spreading", stl.spreading / K, st_u64.spreading / static_cast<double>(st_u64.steps));
-  std::printf("  %-22s %9.4f ms (tiles, shared box, 128 threads), %9.4f ms (256 threads), %9.4f ms (thread per "
-              "marker, mesh order)\n", "A/B: node update", stl.node_update / K,
-              st_256.node_update / static_cast<double>(st_256.steps), st_mesh.node_update / static_cast<double>(st_mesh.steps));
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);

@@ -14,7 +14,6 @@
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_membrane.hpp"
 #include "gpu/gpu_observables.hpp"
-#include "gpu/gpu_tiled_node_update.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "gpu/stage_clock.cuh"
 #include "core/ibm/marker_check.hpp"
@@ -72,7 +71,6 @@ struct DeviceCellSystem::Impl {
   NodeIntegrator integrator;
   GpuMembrane membrane;
   GpuImmersedBoundary ibm;
-  GpuTiledNodeUpdate tile_update;
   GpuInteriorIndicator indicator;
   GpuObservables observables;
   int nc, M;
@@ -81,7 +79,6 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<int> first_outside;
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
-  bool tiled_update = true;  // node update by tiles when the spreading is tiled
   SharedAccumulator accumulator = SharedAccumulator::split32;
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
@@ -91,7 +88,7 @@ struct DeviceCellSystem::Impl {
       : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
         bound(s.indicator_bound), volume_constraint(s.volume_constraint),
         integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
-        membrane(c.reference, c.parameters), ibm(u.grid), tile_update(u.grid), indicator(u.grid, c.reference.mesh), observables(c.reference),
+        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh), observables(c.reference),
         nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())) {
     reference::check_markers_in_channel(g, c.X);
     X.upload(c.X);
@@ -188,11 +185,7 @@ void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
   Impl& d = *d_;
   const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
-  const GpuTiledSpreader::Bins bins = d.tiled ? d.tiled->bins() : GpuTiledSpreader::Bins{};
-  if (d.tiled_update && bins.M == d.M)  // the tiles' bins of these positions (spread_forces)
-    d.tile_update.advance(u, walls, d.integrator, 1.0, d.X.data(), bins);
-  else
-    d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
+  d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
   d.clock.end(kNodeUpdate);
   if (d.volume_constraint) {
     d.clock.begin(kVolume);
@@ -248,11 +241,6 @@ void DeviceCellSystem::set_tiled_spreading(bool on) {
     d_->tiled->set_shared_accumulator(d_->accumulator);
   }
   if (!on) d_->tiled.reset();
-}
-
-void DeviceCellSystem::set_tiled_node_update(bool on, int block_threads) {
-  d_->tiled_update = on;
-  d_->tile_update.set_block_threads(block_threads);
 }
 
 void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {

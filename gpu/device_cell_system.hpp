@@ -59,11 +59,8 @@ class DeviceCellSystem final : public run::CellStages {
   // gather. Tiles win over both at phi = 0.41 (docs/gpu.md).
   void set_atomic_spreading(bool on);
   void set_tiled_spreading(bool on);
-  // Benchmark switches (same results either way): the tiles' shared accumulator, and the node
-  // update by tiles (gpu/gpu_tiled_node_update.hpp; with the tiled spreading only) or one thread
-  // per marker.
+  // Benchmark switch (same results either way): the tiles' shared accumulator.
   void set_shared_accumulator(SharedAccumulator a);
-  void set_tiled_node_update(bool on, int block_threads = 128);
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

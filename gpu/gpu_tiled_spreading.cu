@@ -154,6 +154,10 @@ __global__ void __launch_bounds__(kTileThreads)
     const TileRowMasks r = tile_row_masks(s, g, b);
     if (!(r.x && r.y && r.z)) continue;
     const Vec3 Fm = F[m];
+    if (!sc.finite) {  // some force is inf or NaN: count the entries (tile_node_force)
+      for_each_entry_in_tile(s, r, [&](int l, double) { acc.add(l, 1u); });
+      continue;
+    }
     for_each_entry_in_tile(s, r, [&](int l, double D) {
       const FixedForce q = quantized_contribution(D, Fm, sc);
       acc.add(l, q.x);
@@ -167,9 +171,10 @@ __global__ void __launch_bounds__(kTileThreads)
     const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
     if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
     const std::size_t nd = g.index(x, y, z);
-    field[nd] = dequantize(acc.sum(l), sc);
-    field[N + nd] = dequantize(acc.sum(kTileNodes + l), sc);
-    field[2 * N + nd] = dequantize(acc.sum(2 * kTileNodes + l), sc);
+    const int c = sc.finite ? 1 : 0;  // non-finite: one count word per node (tile_node_force)
+    field[nd] = tile_node_force(acc.sum(l), sc);
+    field[N + nd] = tile_node_force(acc.sum(c * kTileNodes + l), sc);
+    field[2 * N + nd] = tile_node_force(acc.sum(2 * c * kTileNodes + l), sc);
   }
 }
 
@@ -190,7 +195,6 @@ struct GpuTiledSpreader::Impl {
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
   SharedAccumulator accumulator = SharedAccumulator::split32;
-  int last_M = -1;        // markers of the last call (bins)
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -262,7 +266,6 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
         s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(3);
-  s.last_M = M;
   std::swap(s.list, s.prev_list);
   std::swap(s.n, s.prev_n);
 }
@@ -281,10 +284,6 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 }
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
-
-GpuTiledSpreader::Bins GpuTiledSpreader::bins() const {
-  return {d_->start.data(), d_->sorted.data(), d_->last_M < 0 ? 0 : d_->last_M};
-}
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
 

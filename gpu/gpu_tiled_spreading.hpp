@@ -50,15 +50,6 @@ class GpuTiledSpreader {
 
   void set_shared_accumulator(SharedAccumulator a);
 
-  // The bins of the last spread() (device pointers, valid until the next call): start[b] is
-  // the first of bin b's markers in sorted (nbins + 1 entries), M the markers binned. For the
-  // node update by tiles (gpu/gpu_tiled_node_update.hpp).
-  struct Bins {
-    const int* start = nullptr;
-    const int* sorted = nullptr;
-    int M = 0;
-  };
-  Bins bins() const;
 
   // The fixed-point scale of the last call (synchronises; tests).
   ibm::FixedScale last_scale() const;

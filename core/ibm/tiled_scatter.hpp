@@ -12,6 +12,9 @@
 // Integer sums are exact, so the order in which candidates and entries arrive does not matter:
 // the field equals the reference's bit for bit.
 #include <cstddef>
+#include <cstdint>
+
+#include "core/ibm/fixed_point_force.hpp"
 
 #include "core/ibm/marker_bins.hpp"
 #include "core/ibm/marker_stencil.hpp"
@@ -179,6 +182,15 @@ RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMas
       }
     }
   }
+}
+
+// A tile node's force component from its accumulated word. With a non-finite scale (some force
+// is inf or NaN) the tile counts entries instead of adding contributions (+1 each), and the
+// node is NaN where any entry landed, else 0: the reference's field (NaN at every node of every
+// stencil).
+RBC_HD_INLINE double tile_node_force(std::uint64_t word, const FixedScale& s) {
+  if (!s.finite) return word != 0 ? quiet_nan() : 0.0;
+  return dequantize(word, s);
 }
 
 // ---- which tiles to visit ----------------------------------------------------------------------

@@ -19,7 +19,6 @@
 #include "gpu/device_buffer.hpp"
 #include "gpu/device_fixed_scale.hpp"
 #include "gpu/gpu_ibm.hpp"
-#include "gpu/gpu_tiled_node_update.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_node_update.hpp"
@@ -238,51 +237,6 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
       }
     }
   std::printf("  [%s] marker updates (euler, rk4; 1 + 20 steps): max %llu ULP, max |dX|/max(1,|X|) %.3e\n",
-              gpu::build_policy().c_str(), static_cast<unsigned long long>(w.ulp), fast_dev);
-}
-
-// The node update by tiles (gpu/gpu_tiled_node_update.hpp): each tile's own markers, found
-// through the tiled spreading's bins, interpolated from a shared-memory box. Against the
-// reference in both integrators, at |u| = 0.1 (every stage inside the box) and |u| = 1.5 (RK4
-// stages a spacing or more away: reads fall back to the global field), on the awkward grids
-// and a cluster of markers: 0 ULP in the verification build.
-TEST(GpuIbm, TiledNodeUpdateEqualsReference) {
-  RBC_REQUIRE_GPU();
-  Worst w;
-  double fast_dev = 0;
-  std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
-  grids.push_back({40, 24, 36});
-  for (const Grid& g : grids)
-    for (int M : kCounts)
-      for (const double amp : {0.1, 1.5})
-        for (NodeIntegrator integ : {NodeIntegrator::euler, NodeIntegrator::rk4}) {
-          const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M) +
-                                   ", |u| " + std::to_string(amp);
-          const auto X0 = markers(g, M, 71u + M);
-          const auto u = random_field(g, amp, 9u + g.ny);
-          gpu::GpuTiledSpreader spreader(g);
-          gpu::GpuTiledNodeUpdate update(g);
-          gpu::DeviceBuffer<Vec3> dX, dF, du;
-          gpu::DeviceBuffer<double> field;
-          dX.upload(X0);
-          dF.upload(random_vectors(X0.size(), 1.0, 5));
-          du.upload(ibm::packed_velocity(u));
-          field.resize(3 * g.nodes());
-          spreader.spread(dX.data(), dF.data(), M, field.data());  // the bins of X0
-          update.advance(du.data(), kWalls, integ, 1.0, dX.data(), spreader.bins());
-          std::vector<Vec3> Xt, Xr = X0;
-          dX.download(Xt);
-          reference::advance_markers(u, g, kWalls, integ, 1.0, Xr);
-          const auto d = test::compare(flat(Xt), flat(Xr));
-          w.add(d);
-          fast_dev = std::max(fast_dev, position_deviation(Xt, Xr));
-          if (kExact) {
-            EXPECT_EQ(d.max_ulp, 0u) << what << ": " << d.differing << " values differ";
-          } else {
-            EXPECT_LE(position_deviation(Xt, Xr), kFastRelTol) << what;
-          }
-        }
-  std::printf("  [%s] tiled node update (euler, rk4; |u| 0.1 and 1.5): max %llu ULP, max |dX|/max(1,|X|) %.3e\n",
               gpu::build_policy().c_str(), static_cast<unsigned long long>(w.ulp), fast_dev);
 }
 

@@ -6,5 +6,4 @@ rbc_add_test(test_ibm SOURCES
   test_ibm_spreading.cpp
   test_ibm_node_update.cpp
   test_tiled_scatter.cpp
-  test_velocity_box.cpp
   test_fixed_point_force.cpp)

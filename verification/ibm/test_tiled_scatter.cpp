@@ -91,14 +91,19 @@ std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, cons
     std::vector<FixedForce> acc(kTileNodes);
     for_each_candidate(g, b, box, [&](int m) {
       const TileRowMasks r = tile_row_masks(b.st[m], g, box);
+      if (!sc.finite) {  // the count of entries (tile_node_force)
+        for_each_entry_in_tile(b.st[m], r, [&](int l, double) { acc[l].x += 1, acc[l].y += 1, acc[l].z += 1; });
+        return;
+      }
       for_each_entry_in_tile(b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
     });
     for (int l = 0; l < kTileNodes; ++l) {
       const int x = box.x0 + l % kTileEdge, y = box.y0 + l / kTileEdge % kTileEdge, z = box.z0 + l / (kTileEdge * kTileEdge);
       if (x >= box.x1 || y >= box.y1 || z >= box.z1) continue;
-      const Vec3 f = dequantize(acc[l], sc);
       const std::size_t n = g.index(x, y, z);
-      field[n] = f.x, field[N + n] = f.y, field[2 * N + n] = f.z;
+      field[n] = tile_node_force(acc[l].x, sc);
+      field[N + n] = tile_node_force(acc[l].y, sc);
+      field[2 * N + n] = tile_node_force(acc[l].z, sc);
     }
   }
   return field;
@@ -180,4 +185,28 @@ TEST(TiledScatter, ManyMarkersAtOneNodeStayExact) {
   const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
   ASSERT_EQ(tiled.size(), ref.size());
   EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)));
+}
+
+// An inf or NaN force: the tiles give NaN exactly at the nodes the reference makes NaN (every
+// node of every stencil), 0 elsewhere, including the rest of each active tile.
+TEST(TiledScatter, NonFiniteForceGivesNaNExactlyWhereTheReferenceDoes) {
+  for (const Grid& g : kGrids)
+    for (const double bad : {static_cast<double>(NAN), HUGE_VAL, -HUGE_VAL}) {
+      const std::vector<Vec3> X = markers(g, 7, 17u);
+      std::vector<Vec3> F(X.size(), Vec3{0.1, -0.2, 0.3});
+      F[3].y = bad;
+      reference::ForceSpreader sp(g);
+      std::vector<double> ref(3 * g.nodes());
+      sp.spread(X, F, ref);
+      ASSERT_FALSE(sp.last_scale().finite);
+      const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
+      std::size_t nans = 0, differ = 0;
+      for (std::size_t i = 0; i < ref.size(); ++i) {
+        nans += std::isnan(ref[i]);
+        differ += std::isnan(ref[i]) != std::isnan(tiled[i]) || (!std::isnan(ref[i]) && ref[i] != tiled[i]);
+      }
+      EXPECT_EQ(differ, 0u) << g.nx << "x" << g.ny << "x" << g.nz << ", F " << bad;
+      EXPECT_GT(nans, 0u);
+      if (g.nodes() > 200) EXPECT_LT(nans, ref.size()) << "some nodes stay 0 (the test can tell)";
+    }
 }
