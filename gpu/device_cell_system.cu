@@ -80,6 +80,7 @@ struct DeviceCellSystem::Impl {
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   SharedAccumulator accumulator = SharedAccumulator::split32;
+  bool strided = false;
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
   StageClock<5> clock;
@@ -169,6 +170,7 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   if (d.tiled && d.clear_all) {  // a fresh spreader: its first call clears all
     d.tiled = std::make_unique<GpuTiledSpreader>(d.g);
     d.tiled->set_shared_accumulator(d.accumulator);
+    d.tiled->set_strided_candidates(d.strided);
   }
   d.clear_all = false;
   if (d.tiled)
@@ -239,6 +241,7 @@ void DeviceCellSystem::set_tiled_spreading(bool on) {
   if (on && !d_->tiled) {
     d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
     d_->tiled->set_shared_accumulator(d_->accumulator);
+    d_->tiled->set_strided_candidates(d_->strided);
   }
   if (!on) d_->tiled.reset();
 }
@@ -246,6 +249,11 @@ void DeviceCellSystem::set_tiled_spreading(bool on) {
 void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {
   d_->accumulator = a;
   if (d_->tiled) d_->tiled->set_shared_accumulator(a);
+}
+
+void DeviceCellSystem::set_strided_candidates(bool on) {
+  d_->strided = on;
+  if (d_->tiled) d_->tiled->set_strided_candidates(on);
 }
 
 void DeviceCellSystem::set_stage_timing(bool on) {

@@ -117,7 +117,7 @@ struct TileAccumulator<SharedAccumulator::split32> {
 // (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
 // candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
 // block writes every node of the tile.
-template <SharedAccumulator A>
+template <SharedAccumulator A, bool kStrided>
 __global__ void __launch_bounds__(kTileThreads)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                  const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
@@ -147,7 +147,8 @@ __global__ void __launch_bounds__(kTileThreads)
   }
   __syncthreads();
   const FixedScale sc = *scale;
-  for (int ci = threadIdx.x; ci < total; ci += kTileThreads) {
+  for (int p = threadIdx.x; p < total; p += kTileThreads) {
+    const int ci = kStrided ? warp_strided(p, total) : p;
     const int k = segment_at(seg_pos, ns, ci);
     const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
     const TileStencil s = st[m];
@@ -195,6 +196,7 @@ struct GpuTiledSpreader::Impl {
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
   SharedAccumulator accumulator = SharedAccumulator::split32;
+  bool strided = false;  // candidates over the lanes (set_strided_candidates)
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -258,12 +260,13 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(2);
-  if (s.accumulator == SharedAccumulator::split32)
-    tile_scatter<SharedAccumulator::split32><<<nt, kTileThreads>>>(
-        s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F, s.scale.device(), d_field);
-  else
-    tile_scatter<SharedAccumulator::u64><<<nt, kTileThreads>>>(
-        s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F, s.scale.device(), d_field);
+  const auto kernel = s.accumulator == SharedAccumulator::split32
+                          ? (s.strided ? tile_scatter<SharedAccumulator::split32, true>
+                                       : tile_scatter<SharedAccumulator::split32, false>)
+                          : (s.strided ? tile_scatter<SharedAccumulator::u64, true>
+                                       : tile_scatter<SharedAccumulator::u64, false>);
+  kernel<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F,
+                               s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(3);
   std::swap(s.list, s.prev_list);
@@ -284,6 +287,7 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 }
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
+void GpuTiledSpreader::set_strided_candidates(bool on) { d_->strided = on; }
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
 

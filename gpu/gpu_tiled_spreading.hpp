@@ -49,6 +49,9 @@ class GpuTiledSpreader {
   std::vector<Phase> phase_times() const;
 
   void set_shared_accumulator(SharedAccumulator a);
+  // Candidates over the lanes: consecutive (false, the default) or warp_strided (a benchmark
+  // switch, core/ibm/tiled_scatter.hpp; the same bits).
+  void set_strided_candidates(bool on);
 
 
   // The fixed-point scale of the last call (synchronises; tests).

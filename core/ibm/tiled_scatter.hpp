@@ -136,6 +136,14 @@ RBC_HD_INLINE int segment_at(const int* pos, int ns, int ci) {
   return lo;
 }
 
+// A bijection of [0, total) that hands the 32 lanes of a warp candidates total/32 apart (from
+// different rows of bins, so their entries land on different nodes and their shared-memory
+// atomics do not collide): p = a + 32 b -> a (total / 32) + b below 32 (total / 32), the tail as is.
+RBC_HD_INLINE int warp_strided(int p, int total) {
+  const int q = total / 32;
+  return p < 32 * q ? (p % 32) * q + p / 32 : p;
+}
+
 // ---- one candidate's entries in the tile -----------------------------------------------------
 
 // i + k wrapped, for i in [0, n) and k in 0..3 (no division).

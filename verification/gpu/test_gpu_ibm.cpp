@@ -298,11 +298,18 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   Worst w;
   std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
   grids.push_back({70, 40, 60});
-  for (const gpu::SharedAccumulator acc : {gpu::SharedAccumulator::split32, gpu::SharedAccumulator::u64})
+  struct Variant {
+    gpu::SharedAccumulator acc;
+    bool strided;
+  };
+  for (const Variant v : {Variant{gpu::SharedAccumulator::split32, false}, Variant{gpu::SharedAccumulator::u64, false},
+                          Variant{gpu::SharedAccumulator::split32, true}})
     for (const Grid& g : grids)
       for (int M : {1, 7, 1001, 5000}) {
+        const gpu::SharedAccumulator acc = v.acc;
         gpu::GpuTiledSpreader tiled(g);
         tiled.set_shared_accumulator(acc);
+        tiled.set_strided_candidates(v.strided);
         gpu::GpuImmersedBoundary ib(g);
         const auto X = markers(g, M, 21u + M);
         const auto F = random_vectors(X.size(), 1.0, 22u + M);
@@ -312,7 +319,8 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         sp.spread(X, F, fr);
         tiled.spread_forces(X, F, ft);
         ib.spread_forces(X, F, fg);
-        const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32");
+        const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32") +
+                               (v.strided ? ", strided" : "");
         const auto d = test::compare(ft, fr);
         w.add(d);
         expect_agree(d, "tiled spreading " + at);

@@ -210,3 +210,19 @@ TEST(TiledScatter, NonFiniteForceGivesNaNExactlyWhereTheReferenceDoes) {
       if (g.nodes() > 200) EXPECT_LT(nans, ref.size()) << "some nodes stay 0 (the test can tell)";
     }
 }
+
+// warp_strided is a bijection of [0, total) (each candidate visited once), and spreads a
+// warp's lanes total/32 apart.
+TEST(TiledScatter, WarpStridedOrderIsABijection) {
+  for (int total : {0, 1, 31, 32, 33, 64, 100, 1000, 4097}) {
+    std::vector<int> seen(total, 0);
+    for (int p = 0; p < total; ++p) {
+      const int c = warp_strided(p, total);
+      ASSERT_GE(c, 0);
+      ASSERT_LT(c, total);
+      seen[c] += 1;
+    }
+    for (int c = 0; c < total; ++c) EXPECT_EQ(seen[c], 1) << "total " << total << ", candidate " << c;
+  }
+  EXPECT_EQ(warp_strided(1, 1000) - warp_strided(0, 1000), 1000 / 32);
+}
