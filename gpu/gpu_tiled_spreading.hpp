@@ -11,9 +11,9 @@
 //   4. one block per active tile: its candidates (a few runs of binned markers) add their
 //      entries in the tile to a shared-memory integer accumulator; the block then writes every
 //      node of the tile.
-// Work: O(M) plus a scan over the bins (one per lattice node) per call; traffic about 770 B
+// Work: O(M) plus a scan over the bins (one per lattice node) per call; traffic about 720 B
 // per marker (each candidate's stencil is read by about 2.6 tiles) plus 8 B per bin and 24 B per
-// active node (bench_gpu_coupled's model). 5.08 ms at phi = 0.41 on an H100 (docs/gpu.md).
+// active node (bench_gpu_coupled's model). 4.58 ms at phi = 0.41 on an H100 (docs/gpu.md).
 #include <memory>
 #include <vector>
 
