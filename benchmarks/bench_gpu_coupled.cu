@@ -230,6 +230,11 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);
   std::printf("  %-22s %9.4f ms (one sample, host sums)\n", "observables", ms_obs);
+  {  // what the stage events do not hold: host synchronisations (channel check, displacement) and launch gaps
+    const double sum = (stl.membrane + stl.spreading + stl.node_update + stl.volume + stl.viscosity) / K + ms_fluid_forced;
+    std::printf("  %-22s %9.4f ms (stages + fluid with its fields) against %9.4f ms whole step: %+.4f ms elsewhere\n",
+                "stage sum", sum, ms_coupled_tiled, ms_coupled_tiled - sum);
+  }
   for (const auto& [variant, list] : phases) {
     std::printf("spreading phases, %s (CUDA events, per step over %d steps):\n", variant.c_str(), kSteps);
     for (const gpu::SpreadPhase& p : list) std::printf("  %-34s %9.4f ms\n", p.name.c_str(), p.ms / kSteps);
