@@ -172,10 +172,10 @@ __global__ void __launch_bounds__(kTileThreads)
     const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
     if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
     const std::size_t nd = g.index(x, y, z);
-    const int c = sc.finite ? 1 : 0;  // non-finite: one count word per node (tile_node_force)
+    const int comp = sc.finite ? kTileNodes : 0;  // non-finite: one count word per node (tile_node_force)
     field[nd] = tile_node_force(acc.sum(l), sc);
-    field[N + nd] = tile_node_force(acc.sum(c * kTileNodes + l), sc);
-    field[2 * N + nd] = tile_node_force(acc.sum(2 * c * kTileNodes + l), sc);
+    field[N + nd] = tile_node_force(acc.sum(comp + l), sc);
+    field[2 * N + nd] = tile_node_force(acc.sum(2 * comp + l), sc);
   }
 }
 
