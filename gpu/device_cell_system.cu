@@ -117,6 +117,13 @@ struct DeviceCellSystem::Impl {
     scale_kernel<<<blocks(M), kBlock>>>(in, k, M, out);
     RBC_CUDA_CHECK_LAUNCH();
   }
+  // A tiled spreader with the benchmark switches set.
+  std::unique_ptr<GpuTiledSpreader> make_tiled() const {
+    auto t = std::make_unique<GpuTiledSpreader>(g);
+    t->set_shared_accumulator(accumulator);
+    t->set_strided_candidates(strided);
+    return t;
+  }
   std::vector<Vec3> host_nodes() const {
     std::vector<Vec3> h;
     X.download(h);
@@ -167,11 +174,7 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.clock.begin(kSpreading);
   // After a change of mode the previous mode's record of written nodes is not this one's.
   const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
-  if (d.tiled && d.clear_all) {  // a fresh spreader: its first call clears all
-    d.tiled = std::make_unique<GpuTiledSpreader>(d.g);
-    d.tiled->set_shared_accumulator(d.accumulator);
-    d.tiled->set_strided_candidates(d.strided);
-  }
+  if (d.tiled && d.clear_all) d.tiled = d.make_tiled();  // a fresh spreader: its first call clears all
   d.clear_all = false;
   if (d.tiled)
     d.tiled->spread(d.X.data(), d.F.data(), d.M, field);
@@ -238,11 +241,7 @@ void DeviceCellSystem::set_atomic_spreading(bool on) {
 
 void DeviceCellSystem::set_tiled_spreading(bool on) {
   d_->clear_all |= on != static_cast<bool>(d_->tiled);
-  if (on && !d_->tiled) {
-    d_->tiled = std::make_unique<GpuTiledSpreader>(d_->g);
-    d_->tiled->set_shared_accumulator(d_->accumulator);
-    d_->tiled->set_strided_candidates(d_->strided);
-  }
+  if (on && !d_->tiled) d_->tiled = d_->make_tiled();
   if (!on) d_->tiled.reset();
 }
 

@@ -15,7 +15,6 @@
 #include <cstdint>
 
 #include "core/ibm/fixed_point_force.hpp"
-
 #include "core/ibm/marker_bins.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "core/lbm/grid.hpp"
