@@ -156,9 +156,11 @@ int main(int argc, char** argv) {
   cells.set_shared_accumulator(gpu::SharedAccumulator::u64);
   const auto [ms_tiled_u64, st_u64] = measure(Spreading::tiled, "tiles, 64-bit shared accumulator");
   cells.set_shared_accumulator(gpu::SharedAccumulator::split32);
-  cells.set_strided_candidates(true);
+  cells.set_scatter_mapping(gpu::TileScatterMapping::strided_candidates);
   const auto [ms_tiled_str, st_str] = measure(Spreading::tiled, "tiles, warp-strided candidates");
-  cells.set_strided_candidates(false);
+  cells.set_scatter_mapping(gpu::TileScatterMapping::entries);
+  const auto [ms_tiled_ent, st_ent] = measure(Spreading::tiled, "tiles, per-entry lanes");
+  cells.set_scatter_mapping(gpu::TileScatterMapping::candidates);
   const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
@@ -204,6 +206,7 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, warp-strided candidates", ms_tiled_str, ms_tiled_str / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "  same, per-entry lanes", ms_tiled_ent, ms_tiled_ent / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -226,6 +229,8 @@ int main(int argc, char** argv) {
               "A/B: spreading", stl.spreading / K, st_u64.spreading / static_cast<double>(st_u64.steps));
   std::printf("  %-22s %9.4f ms (tiles, consecutive candidates) against %9.4f ms (warp-strided)\n", "A/B: spreading",
               stl.spreading / K, st_str.spreading / static_cast<double>(st_str.steps));
+  std::printf("  %-22s %9.4f ms (tiles, consecutive candidates) against %9.4f ms (per-entry lanes)\n", "A/B: spreading",
+              stl.spreading / K, st_ent.spreading / static_cast<double>(st_ent.steps));
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);

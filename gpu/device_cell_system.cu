@@ -80,7 +80,7 @@ struct DeviceCellSystem::Impl {
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   SharedAccumulator accumulator = SharedAccumulator::split32;
-  bool strided = false;
+  TileScatterMapping mapping = TileScatterMapping::candidates;
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
   StageClock<5> clock;
@@ -121,7 +121,7 @@ struct DeviceCellSystem::Impl {
   std::unique_ptr<GpuTiledSpreader> make_tiled() const {
     auto t = std::make_unique<GpuTiledSpreader>(g);
     t->set_shared_accumulator(accumulator);
-    t->set_strided_candidates(strided);
+    t->set_scatter_mapping(mapping);
     return t;
   }
   std::vector<Vec3> host_nodes() const {
@@ -250,9 +250,9 @@ void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {
   if (d_->tiled) d_->tiled->set_shared_accumulator(a);
 }
 
-void DeviceCellSystem::set_strided_candidates(bool on) {
-  d_->strided = on;
-  if (d_->tiled) d_->tiled->set_strided_candidates(on);
+void DeviceCellSystem::set_scatter_mapping(TileScatterMapping m) {
+  d_->mapping = m;
+  if (d_->tiled) d_->tiled->set_scatter_mapping(m);
 }
 
 void DeviceCellSystem::set_stage_timing(bool on) {

@@ -60,9 +60,9 @@ class DeviceCellSystem final : public run::CellStages {
   void set_atomic_spreading(bool on);
   void set_tiled_spreading(bool on);
   // Benchmark switches (same results either way): the tiles' shared accumulator, and their
-  // candidates over the lanes (GpuTiledSpreader::set_strided_candidates).
+  // work over the threads (GpuTiledSpreader::set_scatter_mapping).
   void set_shared_accumulator(SharedAccumulator a);
-  void set_strided_candidates(bool on);
+  void set_scatter_mapping(TileScatterMapping m);
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

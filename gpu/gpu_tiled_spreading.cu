@@ -117,6 +117,47 @@ struct TileAccumulator<SharedAccumulator::split32> {
 // (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
 // candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
 // block writes every node of the tile.
+// The block's prologue: the accumulator cleared, the tile's candidate segments laid end to end
+// (seg_first: the first sorted position of each, seg_pos: its first candidate index); returns
+// the number of candidates. Ends with a barrier.
+template <class Acc, class ScanStorage>
+__device__ int lay_out_segments(const TileCandidates& c, const Grid& g, const int* __restrict__ start, int ns,
+                                int* seg_first, int* seg_pos, ScanStorage& scan_tmp, Acc& acc) {
+  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc.clear(i);
+  int first[2] = {0, 0}, len[2] = {0, 0}, pos[2], total = 0;
+  for (int j = 0; j < 2; ++j) {
+    const int s = 2 * static_cast<int>(threadIdx.x) + j;
+    if (s >= ns) continue;
+    std::size_t fb, lb;
+    candidate_segment(c, g, s, fb, lb);
+    first[j] = start[fb];
+    len[j] = start[lb + 1] - first[j];
+  }
+  cub::BlockScan<int, kTileThreads>(scan_tmp).ExclusiveSum(len, pos, total);
+  for (int j = 0; j < 2; ++j) {
+    const int s = 2 * static_cast<int>(threadIdx.x) + j;
+    if (s < ns) seg_first[s] = first[j], seg_pos[s] = pos[j];
+  }
+  __syncthreads();
+  return total;
+}
+
+// The block's epilogue: every node of the tile from its accumulated words.
+template <class Acc>
+__device__ void write_tile(const Acc& acc, const FixedScale& sc, const Grid& g, const TileBox& b,
+                           double* __restrict__ field) {
+  const std::size_t N = g.nodes();
+  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
+    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
+    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
+    const std::size_t nd = g.index(x, y, z);
+    const int comp = sc.finite ? kTileNodes : 0;  // non-finite: one count word per node (tile_node_force)
+    field[nd] = tile_node_force(acc.sum(l), sc);
+    field[N + nd] = tile_node_force(acc.sum(comp + l), sc);
+    field[2 * N + nd] = tile_node_force(acc.sum(2 * comp + l), sc);
+  }
+}
+
 template <SharedAccumulator A, bool kStrided>
 __global__ void __launch_bounds__(kTileThreads)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
@@ -130,22 +171,7 @@ __global__ void __launch_bounds__(kTileThreads)
   const TileBox b = tile_box(t, g, list[blockIdx.x]);
   const TileCandidates c = tile_candidates(b, g);
   const int ns = c.segments();
-  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc.clear(i);
-  int first[2] = {0, 0}, len[2] = {0, 0}, pos[2], total = 0;
-  for (int j = 0; j < 2; ++j) {
-    const int s = 2 * static_cast<int>(threadIdx.x) + j;
-    if (s >= ns) continue;
-    std::size_t fb, lb;
-    candidate_segment(c, g, s, fb, lb);
-    first[j] = start[fb];
-    len[j] = start[lb + 1] - first[j];
-  }
-  Scan(scan_tmp).ExclusiveSum(len, pos, total);
-  for (int j = 0; j < 2; ++j) {
-    const int s = 2 * static_cast<int>(threadIdx.x) + j;
-    if (s < ns) seg_first[s] = first[j], seg_pos[s] = pos[j];
-  }
-  __syncthreads();
+  const int total = lay_out_segments(c, g, start, ns, seg_first, seg_pos, scan_tmp, acc);
   const FixedScale sc = *scale;
   for (int p = threadIdx.x; p < total; p += kTileThreads) {
     const int ci = kStrided ? warp_strided(p, total) : p;
@@ -167,16 +193,80 @@ __global__ void __launch_bounds__(kTileThreads)
     });
   }
   __syncthreads();
-  const std::size_t N = g.nodes();
-  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
-    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
-    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
-    const std::size_t nd = g.index(x, y, z);
-    const int comp = sc.finite ? kTileNodes : 0;  // non-finite: one count word per node (tile_node_force)
-    field[nd] = tile_node_force(acc.sum(l), sc);
-    field[N + nd] = tile_node_force(acc.sum(comp + l), sc);
-    field[2 * N + nd] = tile_node_force(acc.sum(2 * comp + l), sc);
+  write_tile(acc, sc, g, b, field);
+}
+
+// The per-entry mapping (TileScatterMapping::entries): each warp takes 16 candidates at a time,
+// packs their entries in the tile (core/ibm/tiled_scatter.hpp: pack_entries) into shared
+// memory, and its 32 lanes add consecutive entries of that dense range; entry e belongs to the
+// last candidate whose first entry is <= e (segment_at). Prologue and epilogue as tile_scatter.
+constexpr int kBatch = 16;  // candidates per warp and round
+constexpr int kWarps = kTileThreads / 32;
+
+struct EntryRecord {
+  PackedEntries p;
+  Vec3 F;
+};
+
+template <SharedAccumulator A>
+__global__ void __launch_bounds__(kTileThreads)
+    tile_scatter_entries(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
+                         const int* __restrict__ start, const int* __restrict__ sorted,
+                         const TileStencil* __restrict__ st, const Vec3* __restrict__ F,
+                         const FixedScale* __restrict__ scale, double* __restrict__ field) {
+  using Scan = cub::BlockScan<int, kTileThreads>;
+  __shared__ TileAccumulator<A> acc;
+  __shared__ int seg_first[kMaxSegments], seg_pos[kMaxSegments];
+  __shared__ typename Scan::TempStorage scan_tmp;
+  __shared__ EntryRecord rec[kWarps][kBatch];
+  __shared__ int first_entry[kWarps][kBatch];
+  if (static_cast<int>(blockIdx.x) >= *n) return;
+  const TileBox b = tile_box(t, g, list[blockIdx.x]);
+  const TileCandidates c = tile_candidates(b, g);
+  const int ns = c.segments();
+  const int total = lay_out_segments(c, g, start, ns, seg_first, seg_pos, scan_tmp, acc);
+  const FixedScale sc = *scale;
+  const int lane = threadIdx.x % 32, w = threadIdx.x / 32;
+  EntryRecord* R = rec[w];
+  int* e0 = first_entry[w];
+  for (int base = w * kBatch; base < total; base += kWarps * kBatch) {
+    // Lanes 0..15 pack one candidate each; a warp scan gives each its first entry.
+    int cnt = 0;
+    const int ci = base + lane;
+    if (lane < kBatch && ci < total) {
+      const int k = segment_at(seg_pos, ns, ci);
+      const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
+      const TileStencil s = st[m];
+      pack_entries(s, tile_row_masks(s, g, b), R[lane].p);
+      R[lane].F = F[m];
+      cnt = R[lane].p.count();
+    }
+    int incl = cnt;
+    for (int o = 1; o < 32; o *= 2) {
+      const int v = __shfl_up_sync(0xffffffffu, incl, o);
+      if (lane >= o) incl += v;
+    }
+    const int entries = __shfl_sync(0xffffffffu, incl, 31);
+    if (lane < kBatch) e0[lane] = incl - cnt;
+    __syncwarp();
+    for (int e = lane; e < entries; e += 32) {
+      const int j = segment_at(e0, kBatch, e);
+      int l;
+      double D;
+      packed_entry(R[j].p, e - e0[j], l, D);
+      if (!sc.finite) {  // some force is inf or NaN: count the entries (tile_node_force)
+        acc.add(l, 1u);
+        continue;
+      }
+      const FixedForce q = quantized_contribution(D, R[j].F, sc);
+      acc.add(l, q.x);
+      acc.add(kTileNodes + l, q.y);
+      acc.add(2 * kTileNodes + l, q.z);
+    }
+    __syncwarp();
   }
+  __syncthreads();
+  write_tile(acc, sc, g, b, field);
 }
 
 unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) / b); }
@@ -196,7 +286,7 @@ struct GpuTiledSpreader::Impl {
   DeviceBuffer<unsigned char> active, temp;
   bool clear_all = true;  // no previous call: zero the whole field
   SharedAccumulator accumulator = SharedAccumulator::split32;
-  bool strided = false;  // candidates over the lanes (set_strided_candidates)
+  TileScatterMapping mapping = TileScatterMapping::candidates;  // set_scatter_mapping
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
 };
@@ -260,11 +350,13 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(2);
-  const auto kernel = s.accumulator == SharedAccumulator::split32
-                          ? (s.strided ? tile_scatter<SharedAccumulator::split32, true>
-                                       : tile_scatter<SharedAccumulator::split32, false>)
-                          : (s.strided ? tile_scatter<SharedAccumulator::u64, true>
-                                       : tile_scatter<SharedAccumulator::u64, false>);
+  const bool split = s.accumulator == SharedAccumulator::split32;
+  const auto kernel =
+      s.mapping == TileScatterMapping::entries
+          ? (split ? tile_scatter_entries<SharedAccumulator::split32> : tile_scatter_entries<SharedAccumulator::u64>)
+      : s.mapping == TileScatterMapping::strided_candidates
+          ? (split ? tile_scatter<SharedAccumulator::split32, true> : tile_scatter<SharedAccumulator::u64, true>)
+          : (split ? tile_scatter<SharedAccumulator::split32, false> : tile_scatter<SharedAccumulator::u64, false>);
   kernel<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F,
                                s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
@@ -287,7 +379,7 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 }
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
-void GpuTiledSpreader::set_strided_candidates(bool on) { d_->strided = on; }
+void GpuTiledSpreader::set_scatter_mapping(TileScatterMapping m) { d_->mapping = m; }
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
 

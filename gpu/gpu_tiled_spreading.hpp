@@ -27,6 +27,14 @@ namespace rbc::gpu {
 // same bits, decision 39). A benchmark switch.
 enum class SharedAccumulator { u64, split32 };
 
+// A tile's work over its threads (core/ibm/tiled_scatter.hpp):
+//  - candidates: a thread per candidate, consecutive candidates on neighbouring lanes, each
+//    walking its rows in the tile (the default);
+//  - strided_candidates: the same, the lanes' candidates warp_strided (total/32 apart);
+//  - entries: each warp packs 16 candidates' entries (pack_entries) into one dense range and
+//    its lanes take consecutive entries: every lane busy, no divergent row walks.
+enum class TileScatterMapping { candidates, strided_candidates, entries };
+
 class GpuTiledSpreader {
  public:
   explicit GpuTiledSpreader(const Grid& g);
@@ -49,10 +57,8 @@ class GpuTiledSpreader {
   std::vector<Phase> phase_times() const;
 
   void set_shared_accumulator(SharedAccumulator a);
-  // Candidates over the lanes: consecutive (false, the default) or warp_strided (a benchmark
-  // switch, core/ibm/tiled_scatter.hpp; the same bits).
-  void set_strided_candidates(bool on);
-
+  // How a tile's work is laid over its threads (a benchmark switch; the same bits).
+  void set_scatter_mapping(TileScatterMapping m);
 
   // The fixed-point scale of the last call (synchronises; tests).
   ibm::FixedScale last_scale() const;

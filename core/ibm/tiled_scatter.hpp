@@ -191,6 +191,44 @@ RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMas
   }
 }
 
+// ---- one candidate's entries as a dense range (the per-entry scatter) ------------------------
+
+// i / n for 0 <= i < 64 and 1 <= n <= 4 without a division: (i ceil(2^16 / n)) >> 16, exact in
+// this range (the error i (3 ceil(2^16/3) - 2^16) / (3 2^16) < 1/3 for n = 3; n = 1, 2, 4 exact).
+RBC_HD_INLINE int small_quotient(int i, int n) { return (i * (n == 3 ? 21846 : 65536 >> (n >> 1))) >> 16; }
+
+// The candidate's entries in the tile, packed: per axis its n rows in the tile (ascending k),
+// their weights and their offsets in the tile's node index (x: 1, y: kTileEdge, z: kTileEdge^2).
+// Entry i in [0, nx ny nz) is (ix, iy, iz) = i in mixed radix, x fastest.
+struct PackedEntries {
+  double wx[4], wy[4], wz[4];
+  short ox[4], oy[4], oz[4];
+  signed char nx, ny, nz, pad;
+  RBC_HD_INLINE int count() const { return nx * ny * nz; }
+};
+
+// p may live in GPU shared memory (written in place: its rows are indexed at run time).
+RBC_HD_INLINE void pack_entries(const TileStencil& s, const TileRowMasks& r, PackedEntries& p) {
+  int nx = 0, ny = 0, nz = 0;
+  RBC_UNROLL
+  for (int k = 0; k < 4; ++k) {
+    if ((r.x >> k) & 1u) p.wx[nx] = s.wx[k], p.ox[nx++] = static_cast<short>(r.lx[k]);
+    if ((r.y >> k) & 1u) p.wy[ny] = s.wy[k], p.oy[ny++] = static_cast<short>(kTileEdge * r.ly[k]);
+    if ((r.z >> k) & 1u) p.wz[nz] = s.wz[k], p.oz[nz++] = static_cast<short>(kTileEdge * kTileEdge * r.lz[k]);
+  }
+  p.nx = static_cast<signed char>(nx), p.ny = static_cast<signed char>(ny), p.nz = static_cast<signed char>(nz);
+  p.pad = 0;
+}
+
+// Entry i < p.count(): its node in the tile (local) and weight D, the values
+// for_each_entry_in_tile gives that entry.
+RBC_HD_INLINE void packed_entry(const PackedEntries& p, int i, int& local, double& D) {
+  const int a = small_quotient(i, p.nx), ix = i - a * p.nx;
+  const int iz = small_quotient(a, p.ny), iy = a - iz * p.ny;
+  local = p.ox[ix] + p.oy[iy] + p.oz[iz];
+  D = stencil_weight(p.wx[ix], p.wy[iy], p.wz[iz]);
+}
+
 // A tile node's force component from its accumulated word. With a non-finite scale (some force
 // is inf or NaN) the tile counts entries instead of adding contributions (+1 each), and the
 // node is NaN where any entry landed, else 0: the reference's field (NaN at every node of every

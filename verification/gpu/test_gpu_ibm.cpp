@@ -298,18 +298,22 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   Worst w;
   std::vector<Grid> grids(std::begin(kGrids), std::end(kGrids));
   grids.push_back({70, 40, 60});
+  using Map = gpu::TileScatterMapping;
   struct Variant {
     gpu::SharedAccumulator acc;
-    bool strided;
+    Map mapping;
   };
-  for (const Variant v : {Variant{gpu::SharedAccumulator::split32, false}, Variant{gpu::SharedAccumulator::u64, false},
-                          Variant{gpu::SharedAccumulator::split32, true}})
+  for (const Variant v : {Variant{gpu::SharedAccumulator::split32, Map::candidates},
+                          Variant{gpu::SharedAccumulator::u64, Map::candidates},
+                          Variant{gpu::SharedAccumulator::split32, Map::strided_candidates},
+                          Variant{gpu::SharedAccumulator::split32, Map::entries},
+                          Variant{gpu::SharedAccumulator::u64, Map::entries}})
     for (const Grid& g : grids)
       for (int M : {1, 7, 1001, 5000}) {
         const gpu::SharedAccumulator acc = v.acc;
         gpu::GpuTiledSpreader tiled(g);
         tiled.set_shared_accumulator(acc);
-        tiled.set_strided_candidates(v.strided);
+        tiled.set_scatter_mapping(v.mapping);
         gpu::GpuImmersedBoundary ib(g);
         const auto X = markers(g, M, 21u + M);
         const auto F = random_vectors(X.size(), 1.0, 22u + M);
@@ -320,7 +324,9 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         tiled.spread_forces(X, F, ft);
         ib.spread_forces(X, F, fg);
         const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32") +
-                               (v.strided ? ", strided" : "");
+                               (v.mapping == Map::strided_candidates ? ", strided"
+                                : v.mapping == Map::entries            ? ", per entry"
+                                                                       : "");
         const auto d = test::compare(ft, fr);
         w.add(d);
         expect_agree(d, "tiled spreading " + at);
@@ -333,26 +339,28 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
     const Grid g{20, 14, 18};
     std::vector<Vec3> X(600, Vec3{5.3, 6.6, 7.1});
     const auto F = random_vectors(X.size(), 1.0, 31);
-    for (const double bad : {1.0, static_cast<double>(NAN), HUGE_VAL}) {
-      std::vector<Vec3> Fb = F;
-      Fb[300].z *= bad;
-      reference::ForceSpreader sp(g);
-      std::vector<double> fr(3 * g.nodes()), ft;
-      sp.spread(X, Fb, fr);
-      gpu::GpuTiledSpreader tiled(g);
-      tiled.spread_forces(X, Fb, ft);
-      const ibm::FixedScale s = tiled.last_scale();
-      EXPECT_EQ(s.finite, sp.last_scale().finite) << "pile-up, factor " << bad;
-      if (s.finite) EXPECT_EQ(s.e, sp.last_scale().e) << "pile-up";
-      ASSERT_EQ(ft.size(), fr.size());
-      std::size_t differ = 0, nans = 0;
-      for (std::size_t i = 0; i < ft.size(); ++i) {
-        nans += std::isnan(fr[i]);
-        differ += std::isnan(ft[i]) != std::isnan(fr[i]) || (!std::isnan(fr[i]) && ft[i] != fr[i]);
+    for (const double bad : {1.0, static_cast<double>(NAN), HUGE_VAL})
+      for (const Map mapping : {Map::candidates, Map::entries}) {
+        std::vector<Vec3> Fb = F;
+        Fb[300].z *= bad;
+        reference::ForceSpreader sp(g);
+        std::vector<double> fr(3 * g.nodes()), ft;
+        sp.spread(X, Fb, fr);
+        gpu::GpuTiledSpreader tiled(g);
+        tiled.set_scatter_mapping(mapping);
+        tiled.spread_forces(X, Fb, ft);
+        const ibm::FixedScale s = tiled.last_scale();
+        EXPECT_EQ(s.finite, sp.last_scale().finite) << "pile-up, factor " << bad;
+        if (s.finite) EXPECT_EQ(s.e, sp.last_scale().e) << "pile-up";
+        ASSERT_EQ(ft.size(), fr.size());
+        std::size_t differ = 0, nans = 0;
+        for (std::size_t i = 0; i < ft.size(); ++i) {
+          nans += std::isnan(fr[i]);
+          differ += std::isnan(ft[i]) != std::isnan(fr[i]) || (!std::isnan(fr[i]) && ft[i] != fr[i]);
+        }
+        EXPECT_EQ(differ, 0u) << "pile-up, factor " << bad << (mapping == Map::entries ? ", per entry" : "");
+        EXPECT_EQ(nans > 0, bad != 1.0) << "NaN exactly where the reference has it";
       }
-      EXPECT_EQ(differ, 0u) << "pile-up, factor " << bad;
-      EXPECT_EQ(nans > 0, bad != 1.0) << "NaN exactly where the reference has it";
-    }
   }
   const Grid g{17, 11, 13};
   gpu::GpuTiledSpreader tiled(g);

@@ -77,8 +77,25 @@ void for_each_candidate(const Grid& g, const Bins& b, const TileBox& box, Visit 
 }
 
 // The device's tile_scatter, tile by tile, with the reference's fixed-point scale.
+// Entries: each candidate's rows (for_each_entry_in_tile, the per-candidate scatter) or its
+// packed dense range (packed_entry, the per-entry scatter).
+enum class Entries { rows, packed };
+
+template <class Add>
+void for_each_entry(Entries how, const TileStencil& s, const TileRowMasks& r, Add add) {
+  if (how == Entries::rows) return for_each_entry_in_tile(s, r, add);
+  PackedEntries p;
+  pack_entries(s, r, p);
+  for (int i = 0; i < p.count(); ++i) {
+    int l;
+    double D;
+    packed_entry(p, i, l, D);
+    add(l, D);
+  }
+}
+
 std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                                 const FixedScale& sc) {
+                                 const FixedScale& sc, Entries how = Entries::rows) {
   const Bins b = make_bins(g, X);
   const TileGrid t = tile_grid(g);
   std::vector<char> active(t.count(), 0);
@@ -92,10 +109,10 @@ std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, cons
     for_each_candidate(g, b, box, [&](int m) {
       const TileRowMasks r = tile_row_masks(b.st[m], g, box);
       if (!sc.finite) {  // the count of entries (tile_node_force)
-        for_each_entry_in_tile(b.st[m], r, [&](int l, double) { acc[l].x += 1, acc[l].y += 1, acc[l].z += 1; });
+        for_each_entry(how, b.st[m], r, [&](int l, double) { acc[l].x += 1, acc[l].y += 1, acc[l].z += 1; });
         return;
       }
-      for_each_entry_in_tile(b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
+      for_each_entry(how, b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
     });
     for (int l = 0; l < kTileNodes; ++l) {
       const int x = box.x0 + l % kTileEdge, y = box.y0 + l / kTileEdge % kTileEdge, z = box.z0 + l / (kTileEdge * kTileEdge);
@@ -125,10 +142,12 @@ TEST(TiledScatter, HostLogicEqualsReferenceSpreadingBitForBit) {
       reference::ForceSpreader sp(g);
       std::vector<double> ref(3 * g.nodes());
       sp.spread(X, F, ref);
-      const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
-      ASSERT_EQ(tiled.size(), ref.size());
-      EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)))
-          << g.nx << "x" << g.ny << "x" << g.nz << ", M = " << M;
+      for (const Entries how : {Entries::rows, Entries::packed}) {
+        const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale(), how);
+        ASSERT_EQ(tiled.size(), ref.size());
+        EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)))
+            << g.nx << "x" << g.ny << "x" << g.nz << ", M = " << M << (how == Entries::packed ? ", packed" : "");
+      }
       double s = 0;
       for (double v : ref) s += std::fabs(v);
       EXPECT_GT(s, 0.0);  // the comparison is not between two zero fields
@@ -182,9 +201,11 @@ TEST(TiledScatter, ManyMarkersAtOneNodeStayExact) {
   reference::ForceSpreader sp(g);
   std::vector<double> ref(3 * g.nodes());
   sp.spread(X, F, ref);
-  const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
-  ASSERT_EQ(tiled.size(), ref.size());
-  EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)));
+  for (const Entries how : {Entries::rows, Entries::packed}) {
+    const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale(), how);
+    ASSERT_EQ(tiled.size(), ref.size());
+    EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)));
+  }
 }
 
 // An inf or NaN force: the tiles give NaN exactly at the nodes the reference makes NaN (every
@@ -199,7 +220,7 @@ TEST(TiledScatter, NonFiniteForceGivesNaNExactlyWhereTheReferenceDoes) {
       std::vector<double> ref(3 * g.nodes());
       sp.spread(X, F, ref);
       ASSERT_FALSE(sp.last_scale().finite);
-      const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale());
+      const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale(), Entries::packed);
       std::size_t nans = 0, differ = 0;
       for (std::size_t i = 0; i < ref.size(); ++i) {
         nans += std::isnan(ref[i]);
@@ -225,4 +246,32 @@ TEST(TiledScatter, WarpStridedOrderIsABijection) {
     for (int c = 0; c < total; ++c) EXPECT_EQ(seen[c], 1) << "total " << total << ", candidate " << c;
   }
   EXPECT_EQ(warp_strided(1, 1000) - warp_strided(0, 1000), 1000 / 32);
+}
+
+// small_quotient is i / n over its whole domain (0 <= i < 64, 1 <= n <= 4), and packed_entry
+// visits each of a candidate's entries once: the packed range is a bijection onto the rows.
+TEST(TiledScatter, PackedEntriesAreTheRowsInMixedRadix) {
+  for (int n = 1; n <= 4; ++n)
+    for (int i = 0; i < 64; ++i) ASSERT_EQ(small_quotient(i, n), i / n) << i << " / " << n;
+  TileStencil s{};
+  for (int k = 0; k < 4; ++k) s.wx[k] = 1 + k, s.wy[k] = 10 + k, s.wz[k] = 100 + k;
+  for (unsigned mx = 1; mx < 16; ++mx)
+    for (unsigned my = 1; my < 16; my += 3)
+      for (unsigned mz = 1; mz < 16; mz += 5) {
+        const TileRowMasks r{mx, my, mz, {0, 1, 2, 3}, {0, 1, 2, 3}, {0, 1, 2, 3}};
+        PackedEntries p;
+        pack_entries(s, r, p);
+        ASSERT_EQ(p.count(), __builtin_popcount(mx) * __builtin_popcount(my) * __builtin_popcount(mz));
+        std::vector<int> seen(kTileNodes, 0);
+        for (int i = 0; i < p.count(); ++i) {
+          int l;
+          double D;
+          packed_entry(p, i, l, D);
+          const int kx = l % kTileEdge, ky = l / kTileEdge % kTileEdge, kz = l / (kTileEdge * kTileEdge);
+          EXPECT_TRUE((mx >> kx) & 1u && (my >> ky) & 1u && (mz >> kz) & 1u) << "entry outside the masks";
+          EXPECT_EQ(D, stencil_weight(s.wx[kx], s.wy[ky], s.wz[kz]));
+          seen[l] += 1;
+        }
+        for (int l = 0; l < kTileNodes; ++l) ASSERT_LE(seen[l], 1) << "an entry visited twice";
+      }
 }
