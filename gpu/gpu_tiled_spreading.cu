@@ -117,29 +117,52 @@ struct TileAccumulator<SharedAccumulator::split32> {
 // (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
 // candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
 // block writes every node of the tile.
-// The block's prologue: the accumulator cleared, the tile's candidate segments laid end to end
-// (seg_first: the first sorted position of each, seg_pos: its first candidate index); returns
-// the number of candidates. Ends with a barrier.
-template <class Acc, class ScanStorage>
-__device__ int lay_out_segments(const TileCandidates& c, const Grid& g, const int* __restrict__ start, int ns,
-                                int* seg_first, int* seg_pos, ScanStorage& scan_tmp, Acc& acc) {
-  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) acc.clear(i);
-  int first[2] = {0, 0}, len[2] = {0, 0}, pos[2], total = 0;
+// A tile block's shared state: the accumulator and the candidate segments laid end to end
+// (seg_first: each segment's first sorted position, seg_pos: its first candidate index).
+template <SharedAccumulator A>
+struct TileShared {
+  TileAccumulator<A> acc;
+  int seg_first[kMaxSegments], seg_pos[kMaxSegments];
+  typename cub::BlockScan<int, kTileThreads>::TempStorage scan;
+};
+
+struct TileWork {
+  TileBox b;
+  int ns, total;  // candidate segments, candidates
+};
+
+// The block's prologue: the accumulator cleared, the segments laid out. Ends with a barrier.
+template <SharedAccumulator A>
+__device__ TileWork begin_tile(int tile, const Grid& g, const TileGrid& t, const int* __restrict__ start,
+                               TileShared<A>& sh) {
+  TileWork w;
+  w.b = tile_box(t, g, tile);
+  const TileCandidates c = tile_candidates(w.b, g);
+  w.ns = c.segments();
+  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) sh.acc.clear(i);
+  int first[2] = {0, 0}, len[2] = {0, 0}, pos[2];
   for (int j = 0; j < 2; ++j) {
     const int s = 2 * static_cast<int>(threadIdx.x) + j;
-    if (s >= ns) continue;
+    if (s >= w.ns) continue;
     std::size_t fb, lb;
     candidate_segment(c, g, s, fb, lb);
     first[j] = start[fb];
     len[j] = start[lb + 1] - first[j];
   }
-  cub::BlockScan<int, kTileThreads>(scan_tmp).ExclusiveSum(len, pos, total);
+  cub::BlockScan<int, kTileThreads>(sh.scan).ExclusiveSum(len, pos, w.total);
   for (int j = 0; j < 2; ++j) {
     const int s = 2 * static_cast<int>(threadIdx.x) + j;
-    if (s < ns) seg_first[s] = first[j], seg_pos[s] = pos[j];
+    if (s < w.ns) sh.seg_first[s] = first[j], sh.seg_pos[s] = pos[j];
   }
   __syncthreads();
-  return total;
+  return w;
+}
+
+// Candidate ci < w.total: its marker.
+template <SharedAccumulator A>
+__device__ int candidate_marker(const TileWork& w, const TileShared<A>& sh, const int* __restrict__ sorted, int ci) {
+  const int k = segment_at(sh.seg_pos, w.ns, ci);
+  return sorted[sh.seg_first[k] + (ci - sh.seg_pos[k])];
 }
 
 // The block's epilogue: every node of the tile from its accumulated words.
@@ -163,20 +186,14 @@ __global__ void __launch_bounds__(kTileThreads)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                  const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
-  using Scan = cub::BlockScan<int, kTileThreads>;
-  __shared__ TileAccumulator<A> acc;
-  __shared__ int seg_first[kMaxSegments], seg_pos[kMaxSegments];
-  __shared__ typename Scan::TempStorage scan_tmp;
+  __shared__ TileShared<A> sh;
   if (static_cast<int>(blockIdx.x) >= *n) return;
-  const TileBox b = tile_box(t, g, list[blockIdx.x]);
-  const TileCandidates c = tile_candidates(b, g);
-  const int ns = c.segments();
-  const int total = lay_out_segments(c, g, start, ns, seg_first, seg_pos, scan_tmp, acc);
+  const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
+  const TileBox& b = w.b;
+  auto& acc = sh.acc;
   const FixedScale sc = *scale;
-  for (int p = threadIdx.x; p < total; p += kTileThreads) {
-    const int ci = kStrided ? warp_strided(p, total) : p;
-    const int k = segment_at(seg_pos, ns, ci);
-    const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
+  for (int p = threadIdx.x; p < w.total; p += kTileThreads) {
+    const int m = candidate_marker(w, sh, sorted, kStrided ? warp_strided(p, w.total) : p);
     const TileStencil s = st[m];
     const TileRowMasks r = tile_row_masks(s, g, b);
     if (!(r.x && r.y && r.z)) continue;
@@ -214,28 +231,23 @@ __global__ void __launch_bounds__(kTileThreads)
                          const int* __restrict__ start, const int* __restrict__ sorted,
                          const TileStencil* __restrict__ st, const Vec3* __restrict__ F,
                          const FixedScale* __restrict__ scale, double* __restrict__ field) {
-  using Scan = cub::BlockScan<int, kTileThreads>;
-  __shared__ TileAccumulator<A> acc;
-  __shared__ int seg_first[kMaxSegments], seg_pos[kMaxSegments];
-  __shared__ typename Scan::TempStorage scan_tmp;
+  __shared__ TileShared<A> sh;
   __shared__ EntryRecord rec[kWarps][kBatch];
   __shared__ int first_entry[kWarps][kBatch];
   if (static_cast<int>(blockIdx.x) >= *n) return;
-  const TileBox b = tile_box(t, g, list[blockIdx.x]);
-  const TileCandidates c = tile_candidates(b, g);
-  const int ns = c.segments();
-  const int total = lay_out_segments(c, g, start, ns, seg_first, seg_pos, scan_tmp, acc);
+  const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
+  const TileBox& b = w.b;
+  auto& acc = sh.acc;
   const FixedScale sc = *scale;
-  const int lane = threadIdx.x % 32, w = threadIdx.x / 32;
-  EntryRecord* R = rec[w];
-  int* e0 = first_entry[w];
-  for (int base = w * kBatch; base < total; base += kWarps * kBatch) {
+  const int lane = threadIdx.x % 32, warp = threadIdx.x / 32;
+  EntryRecord* R = rec[warp];
+  int* e0 = first_entry[warp];
+  for (int base = warp * kBatch; base < w.total; base += kWarps * kBatch) {
     // Lanes 0..15 pack one candidate each; a warp scan gives each its first entry.
     int cnt = 0;
     const int ci = base + lane;
-    if (lane < kBatch && ci < total) {
-      const int k = segment_at(seg_pos, ns, ci);
-      const int m = sorted[seg_first[k] + (ci - seg_pos[k])];
+    if (lane < kBatch && ci < w.total) {
+      const int m = candidate_marker(w, sh, sorted, ci);
       const TileStencil s = st[m];
       pack_entries(s, tile_row_masks(s, g, b), R[lane].p);
       R[lane].F = F[m];
