@@ -34,9 +34,10 @@ __global__ void scale_kernel(const Vec3* __restrict__ in, double k, int M, Vec3*
   if (m < M) out[m] = k * in[m];
 }
 
-// Per-block maximum of |X - X0| (a maximum does not depend on the order it is taken in).
+// The maximum of |X - X0| into *most, as the bits of a non-negative double (ordered as
+// integers); *most starts at 0 (0.0). A maximum does not depend on the order it is taken in.
 __global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restrict__ X0, int M,
-                                 double* __restrict__ block_max) {
+                                 unsigned long long* __restrict__ most) {
   __shared__ double s[kBlock];
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   s[threadIdx.x] = m < M ? norm(X[m] - X0[m]) : 0.0;
@@ -45,10 +46,10 @@ __global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restr
     if (threadIdx.x < h) s[threadIdx.x] = fmax(s[threadIdx.x], s[threadIdx.x + h]);
     __syncthreads();
   }
-  if (threadIdx.x == 0) block_max[blockIdx.x] = s[0];
+  if (threadIdx.x == 0) atomicMax(most, static_cast<unsigned long long>(__double_as_longlong(s[0])));
 }
 
-// Smallest index of a marker outside the channel (ibm::marker_in_channel), or INT_MAX.
+// Smallest index of a marker outside the channel (ibm::marker_in_channel); *first starts above M.
 __global__ void first_marker_outside(const Vec3* __restrict__ X, int M, int ny, int* __restrict__ first) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m < M && !ibm::marker_in_channel(X[m], ny)) atomicMin(first, m);
@@ -75,7 +76,7 @@ struct DeviceCellSystem::Impl {
   GpuObservables observables;
   int nc, M;
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
-  DeviceBuffer<double> block_max;
+  DeviceBuffer<unsigned long long> moved;  // max_displacement
   DeviceBuffer<int> first_outside;
   double updates = 0;
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
@@ -95,14 +96,14 @@ struct DeviceCellSystem::Impl {
     X.upload(c.X);
     X_ind.upload(c.X);
     x_a0.resize(M), f.resize(M), F.resize(M), v.resize(M);
-    block_max.resize(blocks(M));
+    moved.resize(1);
     first_outside.resize(1);
   }
 
   // The reference's check_markers_in_channel after every node update, on the device: 4 bytes back.
   void check_markers() {
-    const int none = INT_MAX;
-    RBC_CUDA_CHECK(cudaMemcpy(first_outside.data(), &none, sizeof(int), cudaMemcpyHostToDevice));
+    const int none = 0x7f7f7f7f;  // above any marker index (M < 2.1e9: 1 TB of nodes); a byte memset
+    RBC_CUDA_CHECK(cudaMemsetAsync(first_outside.data(), 0x7f, sizeof(int)));
     first_marker_outside<<<blocks(M), kBlock>>>(X.data(), M, g.ny, first_outside.data());
     RBC_CUDA_CHECK_LAUNCH();
     int m = none;
@@ -208,11 +209,13 @@ bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
   double* tau_field = device_of(fluid).device_tau_field();
   d.clock.begin(kViscosity);
   if (d.updates > 0) {
-    max_displacement<<<blocks(d.M), kBlock>>>(d.X.data(), d.X_ind.data(), d.M, d.block_max.data());
-    RBC_CUDA_CHECK_LAUNCH();
-    std::vector<double> bm;
-    d.block_max.download(bm);
-    const double moved = bm.empty() ? 0.0 : *std::max_element(bm.begin(), bm.end());
+    double moved = 0.0;
+    if (d.M > 0) {
+      RBC_CUDA_CHECK(cudaMemsetAsync(d.moved.data(), 0, sizeof(unsigned long long)));
+      max_displacement<<<blocks(d.M), kBlock>>>(d.X.data(), d.X_ind.data(), d.M, d.moved.data());
+      RBC_CUDA_CHECK_LAUNCH();
+      RBC_CUDA_CHECK(cudaMemcpy(&moved, d.moved.data(), sizeof moved, cudaMemcpyDeviceToHost));
+    }
     if (moved < d.bound) {
       d.clock.end(kViscosity);
       return false;
