@@ -22,11 +22,17 @@
 
 namespace rbc::ibm {
 
+// Tiles of E^3 nodes: E = kTileEdge (8) by default; the functions that depend on E take it as a
+// template argument, so the GPU can compare 16^3 tiles (GpuTiledSpreader::set_tile_edge).
 constexpr int kTileEdge = 8;
-constexpr int kTileNodes = kTileEdge * kTileEdge * kTileEdge;
-constexpr int kReach = kTileEdge + 3;  // first nodes along an axis whose stencil meets the tile
-// Candidate segments of one tile: <= 2 runs in x, <= kReach rows in z, <= kTileEdge + 6 in y.
-constexpr int kMaxSegments = 2 * kReach * (kTileEdge + 6);
+template <int E>
+constexpr int tile_nodes = E * E * E;
+// Candidate segments of one tile: <= 2 runs in x, <= E + 3 rows in z (the first nodes along an
+// axis whose stencil meets the tile), <= E + 6 in y.
+template <int E>
+constexpr int max_segments = 2 * (E + 3) * (E + 6);
+constexpr int kTileNodes = tile_nodes<kTileEdge>;
+constexpr int kMaxSegments = max_segments<kTileEdge>;
 
 // A marker's stencil for the tiles: x, z first nodes wrapped into the box, y as is.
 struct TileStencil {
@@ -50,8 +56,9 @@ struct TileGrid {
   RBC_HD_INLINE int index(int tx, int ty, int tz) const { return (tz * nty + ty) * ntx + tx; }
 };
 
+template <int E = kTileEdge>
 RBC_HD_INLINE TileGrid tile_grid(const Grid& g) {
-  return {(g.nx + kTileEdge - 1) / kTileEdge, (g.ny + kTileEdge - 1) / kTileEdge, (g.nz + kTileEdge - 1) / kTileEdge};
+  return {(g.nx + E - 1) / E, (g.ny + E - 1) / E, (g.nz + E - 1) / E};
 }
 
 // The nodes of tile `tile`: [x0, x1) x [y0, y1) x [z0, z1) (partial at the far faces).
@@ -59,22 +66,23 @@ struct TileBox {
   int x0, y0, z0, x1, y1, z1;
 };
 
+template <int E = kTileEdge>
 RBC_HD_INLINE TileBox tile_box(const TileGrid& t, const Grid& g, int tile) {
   TileBox b;
-  b.x0 = tile % t.ntx * kTileEdge;
-  b.y0 = tile / t.ntx % t.nty * kTileEdge;
-  b.z0 = tile / (t.ntx * t.nty) * kTileEdge;
-  b.x1 = b.x0 + kTileEdge < g.nx ? b.x0 + kTileEdge : g.nx;
-  b.y1 = b.y0 + kTileEdge < g.ny ? b.y0 + kTileEdge : g.ny;
-  b.z1 = b.z0 + kTileEdge < g.nz ? b.z0 + kTileEdge : g.nz;
+  b.x0 = tile % t.ntx * E;
+  b.y0 = tile / t.ntx % t.nty * E;
+  b.z0 = tile / (t.ntx * t.nty) * E;
+  b.x1 = b.x0 + E < g.nx ? b.x0 + E : g.nx;
+  b.y1 = b.y0 + E < g.ny ? b.y0 + E : g.ny;
+  b.z1 = b.z0 + E < g.nz ? b.z0 + E : g.nz;
   return b;
 }
 
 // ---- the tile's candidates: runs of bins ---------------------------------------------------
 
 // First nodes along a periodic axis whose stencil reaches [a0, a1): a0 - 3 .. a1 - 1 wrapped,
-// as 1 or 2 runs [lo, hi] of ascending first nodes; the whole axis when n <= kReach (each first
-// node once).
+// as 1 or 2 runs [lo, hi] of ascending first nodes; the whole axis when n <= a1 - a0 + 3 (each
+// first node once).
 struct AxisRuns {
   int count, lo[2], hi[2];
 };
@@ -173,8 +181,8 @@ RBC_HD_INLINE TileRowMasks tile_row_masks(const TileStencil& s, const Grid& g, c
 }
 
 // add(local, D) for each entry k = kx + 4 (ky + 4 kz) of the candidate that lies in the tile:
-// local = lx + 8 (ly + 8 lz), D = (wx wy) wz as stencil_node's.
-template <class Add>
+// local = lx + E (ly + E lz), D = (wx wy) wz as stencil_node's.
+template <int E = kTileEdge, class Add>
 RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMasks& r, Add add) {
   RBC_UNROLL
   for (int kz = 0; kz < 4; ++kz) {
@@ -185,7 +193,7 @@ RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMas
       RBC_UNROLL
       for (int kx = 0; kx < 4; ++kx) {
         if (!((r.x >> kx) & 1u)) continue;
-        add(r.lx[kx] + kTileEdge * (r.ly[ky] + kTileEdge * r.lz[kz]), stencil_weight(s.wx[kx], s.wy[ky], s.wz[kz]));
+        add(r.lx[kx] + E * (r.ly[ky] + E * r.lz[kz]), stencil_weight(s.wx[kx], s.wy[ky], s.wz[kz]));
       }
     }
   }
@@ -198,7 +206,7 @@ RBC_HD_INLINE void for_each_entry_in_tile(const TileStencil& s, const TileRowMas
 RBC_HD_INLINE int small_quotient(int i, int n) { return (i * (n == 3 ? 21846 : 65536 >> (n >> 1))) >> 16; }
 
 // The candidate's entries in the tile, packed: per axis its n rows in the tile (ascending k),
-// their weights and their offsets in the tile's node index (x: 1, y: kTileEdge, z: kTileEdge^2).
+// their weights and their offsets in the tile's node index (x: 1, y: E, z: E^2).
 // Entry i in [0, nx ny nz) is (ix, iy, iz) = i in mixed radix, x fastest.
 struct PackedEntries {
   double wx[4], wy[4], wz[4];
@@ -208,13 +216,14 @@ struct PackedEntries {
 };
 
 // p may live in GPU shared memory (written in place: its rows are indexed at run time).
+template <int E = kTileEdge>
 RBC_HD_INLINE void pack_entries(const TileStencil& s, const TileRowMasks& r, PackedEntries& p) {
   int nx = 0, ny = 0, nz = 0;
   RBC_UNROLL
   for (int k = 0; k < 4; ++k) {
     if ((r.x >> k) & 1u) p.wx[nx] = s.wx[k], p.ox[nx++] = static_cast<short>(r.lx[k]);
-    if ((r.y >> k) & 1u) p.wy[ny] = s.wy[k], p.oy[ny++] = static_cast<short>(kTileEdge * r.ly[k]);
-    if ((r.z >> k) & 1u) p.wz[nz] = s.wz[k], p.oz[nz++] = static_cast<short>(kTileEdge * kTileEdge * r.lz[k]);
+    if ((r.y >> k) & 1u) p.wy[ny] = s.wy[k], p.oy[ny++] = static_cast<short>(E * r.ly[k]);
+    if ((r.z >> k) & 1u) p.wz[nz] = s.wz[k], p.oz[nz++] = static_cast<short>(E * E * r.lz[k]);
   }
   p.nx = static_cast<signed char>(nx), p.ny = static_cast<signed char>(ny), p.nz = static_cast<signed char>(nz);
   p.pad = 0;
@@ -248,13 +257,13 @@ RBC_HD_INLINE void add_distinct(int* a, int& n, int v) {
 }
 
 // mark(tile) for every tile holding a node of the stencil (each distinct tile once).
-template <class Mark>
+template <int E = kTileEdge, class Mark>
 RBC_HD_INLINE void for_each_touched_tile(const TileStencil& s, const Grid& g, const TileGrid& t, Mark mark) {
   int tx[4], ty[4], tz[4], nx = 0, ny = 0, nz = 0;
   for (int k = 0; k < 4; ++k) {
-    add_distinct(tx, nx, wrap_ahead(s.fx + k, g.nx) / kTileEdge);
-    add_distinct(ty, ny, mirror_row(s.fy + k, g.ny) / kTileEdge);
-    add_distinct(tz, nz, wrap_ahead(s.fz + k, g.nz) / kTileEdge);
+    add_distinct(tx, nx, wrap_ahead(s.fx + k, g.nx) / E);
+    add_distinct(ty, ny, mirror_row(s.fy + k, g.ny) / E);
+    add_distinct(tz, nz, wrap_ahead(s.fz + k, g.nz) / E);
   }
   for (int c = 0; c < nz; ++c)
     for (int b = 0; b < ny; ++b)

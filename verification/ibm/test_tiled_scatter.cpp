@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/ibm/fixed_point_force.hpp"
@@ -64,10 +65,10 @@ Bins make_bins(const Grid& g, const std::vector<Vec3>& X) {
 }
 
 // visit(m) for each candidate of the tile, through its segments.
-template <class Visit>
+template <int E = kTileEdge, class Visit>
 void for_each_candidate(const Grid& g, const Bins& b, const TileBox& box, Visit visit) {
   const TileCandidates c = tile_candidates(box, g);
-  ASSERT_LE(c.segments(), kMaxSegments);
+  ASSERT_LE(c.segments(), max_segments<E>);
   for (int s = 0; s < c.segments(); ++s) {
     std::size_t fb, lb;
     candidate_segment(c, g, s, fb, lb);
@@ -81,11 +82,11 @@ void for_each_candidate(const Grid& g, const Bins& b, const TileBox& box, Visit 
 // packed dense range (packed_entry, the per-entry scatter).
 enum class Entries { rows, packed };
 
-template <class Add>
+template <int E, class Add>
 void for_each_entry(Entries how, const TileStencil& s, const TileRowMasks& r, Add add) {
-  if (how == Entries::rows) return for_each_entry_in_tile(s, r, add);
+  if (how == Entries::rows) return for_each_entry_in_tile<E>(s, r, add);
   PackedEntries p;
-  pack_entries(s, r, p);
+  pack_entries<E>(s, r, p);
   for (int i = 0; i < p.count(); ++i) {
     int l;
     double D;
@@ -94,28 +95,30 @@ void for_each_entry(Entries how, const TileStencil& s, const TileRowMasks& r, Ad
   }
 }
 
+// E: the tile edge (8, the default, or 16).
+template <int E = kTileEdge>
 std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
                                  const FixedScale& sc, Entries how = Entries::rows) {
   const Bins b = make_bins(g, X);
-  const TileGrid t = tile_grid(g);
+  const TileGrid t = tile_grid<E>(g);
   std::vector<char> active(t.count(), 0);
-  for (const TileStencil& s : b.st) for_each_touched_tile(s, g, t, [&active](int tile) { active[tile] = 1; });
+  for (const TileStencil& s : b.st) for_each_touched_tile<E>(s, g, t, [&active](int tile) { active[tile] = 1; });
   const std::size_t N = g.nodes();
   std::vector<double> field(3 * N, 0.0);
   for (int tile = 0; tile < t.count(); ++tile) {
     if (!active[tile]) continue;
-    const TileBox box = tile_box(t, g, tile);
-    std::vector<FixedForce> acc(kTileNodes);
-    for_each_candidate(g, b, box, [&](int m) {
+    const TileBox box = tile_box<E>(t, g, tile);
+    std::vector<FixedForce> acc(tile_nodes<E>);
+    for_each_candidate<E>(g, b, box, [&](int m) {
       const TileRowMasks r = tile_row_masks(b.st[m], g, box);
       if (!sc.finite) {  // the count of entries (tile_node_force)
-        for_each_entry(how, b.st[m], r, [&](int l, double) { acc[l].x += 1, acc[l].y += 1, acc[l].z += 1; });
+        for_each_entry<E>(how, b.st[m], r, [&](int l, double) { acc[l].x += 1, acc[l].y += 1, acc[l].z += 1; });
         return;
       }
-      for_each_entry(how, b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
+      for_each_entry<E>(how, b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
     });
-    for (int l = 0; l < kTileNodes; ++l) {
-      const int x = box.x0 + l % kTileEdge, y = box.y0 + l / kTileEdge % kTileEdge, z = box.z0 + l / (kTileEdge * kTileEdge);
+    for (int l = 0; l < tile_nodes<E>; ++l) {
+      const int x = box.x0 + l % E, y = box.y0 + l / E % E, z = box.z0 + l / (E * E);
       if (x >= box.x1 || y >= box.y1 || z >= box.z1) continue;
       const std::size_t n = g.index(x, y, z);
       field[n] = tile_node_force(acc[l].x, sc);
@@ -142,34 +145,38 @@ TEST(TiledScatter, HostLogicEqualsReferenceSpreadingBitForBit) {
       reference::ForceSpreader sp(g);
       std::vector<double> ref(3 * g.nodes());
       sp.spread(X, F, ref);
-      for (const Entries how : {Entries::rows, Entries::packed}) {
-        const std::vector<double> tiled = tiled_spread(g, X, F, sp.last_scale(), how);
-        ASSERT_EQ(tiled.size(), ref.size());
-        EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)))
-            << g.nx << "x" << g.ny << "x" << g.nz << ", M = " << M << (how == Entries::packed ? ", packed" : "");
-      }
+      for (const Entries how : {Entries::rows, Entries::packed})
+        for (const int E : {8, 16}) {
+          const std::vector<double> tiled = E == 8 ? tiled_spread<8>(g, X, F, sp.last_scale(), how)
+                                                   : tiled_spread<16>(g, X, F, sp.last_scale(), how);
+          ASSERT_EQ(tiled.size(), ref.size());
+          EXPECT_EQ(0, std::memcmp(tiled.data(), ref.data(), ref.size() * sizeof(double)))
+              << g.nx << "x" << g.ny << "x" << g.nz << ", M = " << M << (how == Entries::packed ? ", packed" : "")
+              << ", tiles of " << E << "^3";
+        }
       double s = 0;
       for (double v : ref) s += std::fabs(v);
       EXPECT_GT(s, 0.0);  // the comparison is not between two zero fields
     }
 }
 
-TEST(TiledScatter, CandidatesAreEachMarkerReachingTheTileOnce) {
-  // Every marker with an entry in a tile is visited exactly once by the tile's candidate runs
-  // (twice would add its entries twice); no marker is visited twice; every tile a stencil
-  // reaches is marked.
+// Every marker with an entry in a tile is visited exactly once by the tile's candidate runs
+// (twice would add its entries twice); no marker is visited twice; every tile a stencil reaches
+// is marked. Returns the (marker, tile) pairs with an entry.
+template <int E>
+int check_candidates() {
   int reached = 0;
   for (const Grid& g : kGrids) {
     const std::vector<Vec3> X = markers(g, 301, 5u);
     const Bins b = make_bins(g, X);
-    const TileGrid t = tile_grid(g);
+    const TileGrid t = tile_grid<E>(g);
     std::vector<std::vector<char>> marked(X.size(), std::vector<char>(t.count(), 0));
     for (std::size_t m = 0; m < X.size(); ++m)
-      for_each_touched_tile(b.st[m], g, t, [&](int tile) { marked[m][tile] = 1; });
+      for_each_touched_tile<E>(b.st[m], g, t, [&](int tile) { marked[m][tile] = 1; });
     for (int tile = 0; tile < t.count(); ++tile) {
-      const TileBox box = tile_box(t, g, tile);
+      const TileBox box = tile_box<E>(t, g, tile);
       std::vector<int> seen(X.size(), 0);
-      for_each_candidate(g, b, box, [&seen](int m) { seen[m] += 1; });
+      for_each_candidate<E>(g, b, box, [&seen](int m) { seen[m] += 1; });
       for (std::size_t m = 0; m < X.size(); ++m) {
         const MarkerStencil st = marker_stencil(X[m]);
         bool in = false;
@@ -180,15 +187,26 @@ TEST(TiledScatter, CandidatesAreEachMarkerReachingTheTileOnce) {
           in = in || (x >= box.x0 && x < box.x1 && y >= box.y0 && y < box.y1 && z >= box.z0 && z < box.z1);
         }
         reached += in;
-        EXPECT_LE(seen[m], 1) << "grid " << g.nx << "x" << g.ny << "x" << g.nz << ", tile " << tile << ", marker " << m;
+        const auto at = [&] {
+          return std::to_string(E) + "^3 tiles, grid " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + "x" +
+                 std::to_string(g.nz) + ", tile " + std::to_string(tile) + ", marker " + std::to_string(m);
+        };
+        EXPECT_LE(seen[m], 1) << at();
         if (in) {
-          EXPECT_EQ(seen[m], 1) << "grid " << g.nx << "x" << g.ny << "x" << g.nz << ", tile " << tile << ", marker " << m;
+          EXPECT_EQ(seen[m], 1) << at();
           EXPECT_TRUE(marked[m][tile]) << "tile not marked";
         }
       }
     }
   }
-  EXPECT_GT(reached, 3000);
+  return reached;
+}
+
+TEST(TiledScatter, CandidatesAreEachMarkerReachingTheTileOnce) {
+  // Every marker reaches at least one tile: at least 301 pairs per grid.
+  const int at_least = 301 * static_cast<int>(std::size(kGrids));
+  EXPECT_GE(check_candidates<8>(), at_least);
+  EXPECT_GE(check_candidates<16>(), at_least);
 }
 
 TEST(TiledScatter, ManyMarkersAtOneNodeStayExact) {
