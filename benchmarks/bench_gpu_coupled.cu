@@ -161,6 +161,9 @@ int main(int argc, char** argv) {
   cells.set_scatter_mapping(gpu::TileScatterMapping::entries);
   const auto [ms_tiled_ent, st_ent] = measure(Spreading::tiled, "tiles, per-entry lanes");
   cells.set_scatter_mapping(gpu::TileScatterMapping::candidates);
+  cells.set_tile_edge(16);
+  const auto [ms_tiled_16, st_16] = measure(Spreading::tiled, "tiles of 16^3");
+  cells.set_tile_edge(8);
   const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
@@ -207,6 +210,7 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, warp-strided candidates", ms_tiled_str, ms_tiled_str / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "  same, per-entry lanes", ms_tiled_ent, ms_tiled_ent / ms_fluid);
+  std::printf("  %-34s %10.4f %10.2f\n", "  same, tiles of 16^3", ms_tiled_16, ms_tiled_16 / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -231,6 +235,8 @@ int main(int argc, char** argv) {
               stl.spreading / K, st_str.spreading / static_cast<double>(st_str.steps));
   std::printf("  %-22s %9.4f ms (tiles, consecutive candidates) against %9.4f ms (per-entry lanes)\n", "A/B: spreading",
               stl.spreading / K, st_ent.spreading / static_cast<double>(st_ent.steps));
+  std::printf("  %-22s %9.4f ms (tiles of 8^3) against %9.4f ms (16^3)\n", "A/B: spreading", stl.spreading / K,
+              st_16.spreading / static_cast<double>(st_16.steps));
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);

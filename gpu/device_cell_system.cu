@@ -82,6 +82,7 @@ struct DeviceCellSystem::Impl {
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   SharedAccumulator accumulator = SharedAccumulator::split32;
   TileScatterMapping mapping = TileScatterMapping::candidates;
+  int tile_edge = 8;
   std::unique_ptr<GpuTiledSpreader> tiled;
   long long timed_steps = 0;
   StageClock<5> clock;
@@ -123,6 +124,7 @@ struct DeviceCellSystem::Impl {
     auto t = std::make_unique<GpuTiledSpreader>(g);
     t->set_shared_accumulator(accumulator);
     t->set_scatter_mapping(mapping);
+    t->set_tile_edge(tile_edge);
     return t;
   }
   std::vector<Vec3> host_nodes() const {
@@ -256,6 +258,11 @@ void DeviceCellSystem::set_shared_accumulator(SharedAccumulator a) {
 void DeviceCellSystem::set_scatter_mapping(TileScatterMapping m) {
   d_->mapping = m;
   if (d_->tiled) d_->tiled->set_scatter_mapping(m);
+}
+
+void DeviceCellSystem::set_tile_edge(int edge) {
+  if (d_->tiled) d_->tiled->set_tile_edge(edge);  // throws for an edge other than 8 or 16
+  d_->tile_edge = edge;
 }
 
 void DeviceCellSystem::set_stage_timing(bool on) {

@@ -63,6 +63,7 @@ class DeviceCellSystem final : public run::CellStages {
   // work over the threads (GpuTiledSpreader::set_scatter_mapping).
   void set_shared_accumulator(SharedAccumulator a);
   void set_scatter_mapping(TileScatterMapping m);
+  void set_tile_edge(int edge);  // GpuTiledSpreader::set_tile_edge
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

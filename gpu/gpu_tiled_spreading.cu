@@ -24,12 +24,18 @@ namespace rbc::gpu {
 namespace {
 
 using namespace rbc::ibm;
-constexpr int kTileThreads = 256;
-static_assert(kMaxSegments <= 2 * kTileThreads, "two candidate segments per thread");
+// Threads per tile block: 256 for 8^3 tiles, 512 for 16^3 (two candidate segments each).
+template <int E>
+constexpr int tile_threads = E <= 8 ? 256 : 512;
+static_assert(max_segments<8> <= 2 * tile_threads<8> && max_segments<16> <= 2 * tile_threads<16>,
+              "two candidate segments per thread");
+// The tile kernels' shared memory is dynamic (16^3 tiles need more than the static 48 kB).
+extern __shared__ __align__(16) unsigned char tile_smem[];
 
 // Step 1: per marker its stencil, its bin and its rank in the bin (the count so far); the
 // tiles its stencil touches are marked active. The fixed-point scale's maxima come with it:
 // rank + 1 is a count its bin reached, and |F_m|_inf (gpu/fixed_scale_maxima.cuh).
+template <int E>
 __global__ void __launch_bounds__(256)
     stencils(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, Grid g, TileGrid t,
              TileStencil* __restrict__ st, unsigned* __restrict__ bin, int* __restrict__ rank, int* __restrict__ count,
@@ -46,7 +52,7 @@ __global__ void __launch_bounds__(256)
     rank[m] = r;
     c = static_cast<unsigned long long>(r) + 1;
     a = static_cast<unsigned long long>(__double_as_longlong(max_abs_component(F[m])));
-    for_each_touched_tile(o, g, t, [active](int tile) { active[tile] = 1; });
+    for_each_touched_tile<E>(o, g, t, [active](int tile) { active[tile] = 1; });
   }
   reduce_scale_maxima(c, a, most);
 }
@@ -63,16 +69,17 @@ __global__ void place(const unsigned* __restrict__ bin, const int* __restrict__ 
 }
 
 // Step 4: zero the tiles of the previous call that are not active now.
-__global__ void __launch_bounds__(kTileThreads) zero_stale(const int* __restrict__ list, const int* __restrict__ n,
-                                                           const unsigned char* __restrict__ active, Grid g,
-                                                           TileGrid t, double* __restrict__ field) {
+template <int E>
+__global__ void __launch_bounds__(256) zero_stale(const int* __restrict__ list, const int* __restrict__ n,
+                                                  const unsigned char* __restrict__ active, Grid g, TileGrid t,
+                                                  double* __restrict__ field) {
   if (static_cast<int>(blockIdx.x) >= *n) return;
   const int tile = list[blockIdx.x];
   if (active[tile]) return;
-  const TileBox b = tile_box(t, g, tile);
+  const TileBox b = tile_box<E>(t, g, tile);
   const std::size_t N = g.nodes();
-  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
-    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
+  for (int l = threadIdx.x; l < tile_nodes<E>; l += blockDim.x) {
+    const int x = b.x0 + l % E, y = b.y0 + l / E % E, z = b.z0 + l / (E * E);
     if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
     const std::size_t n = g.index(x, y, z);
     field[n] = 0.0, field[N + n] = 0.0, field[2 * N + n] = 0.0;
@@ -87,23 +94,23 @@ __global__ void compact(unsigned char* __restrict__ active, int n, int* __restri
   list[atomicAdd(count, 1)] = i;
 }
 
-// The tile's shared fixed-point accumulator, 3 x kTileNodes sums: 64-bit words, or each sum as
-// two 32-bit words with the carry (core/ibm/fixed_point_force.hpp: on Hopper a 64-bit shared
+// The tile's shared fixed-point accumulator, 3 x E^3 sums: 64-bit words, or each sum as two
+// 32-bit words with the carry (core/ibm/fixed_point_force.hpp: on Hopper a 64-bit shared
 // atomicAdd compiles to a compare-and-swap loop, a 32-bit one to one instruction).
-template <SharedAccumulator A>
+template <SharedAccumulator A, int E>
 struct TileAccumulator;
 
-template <>
-struct TileAccumulator<SharedAccumulator::u64> {
-  unsigned long long w[3 * kTileNodes];
+template <int E>
+struct TileAccumulator<SharedAccumulator::u64, E> {
+  unsigned long long w[3 * tile_nodes<E>];
   __device__ void clear(int i) { w[i] = 0; }
   __device__ void add(int i, std::uint64_t q) { atomicAdd(w + i, static_cast<unsigned long long>(q)); }
   __device__ std::uint64_t sum(int i) const { return w[i]; }
 };
 
-template <>
-struct TileAccumulator<SharedAccumulator::split32> {
-  unsigned lo[3 * kTileNodes], hi[3 * kTileNodes];
+template <int E>
+struct TileAccumulator<SharedAccumulator::split32, E> {
+  unsigned lo[3 * tile_nodes<E>], hi[3 * tile_nodes<E>];
   __device__ void clear(int i) { lo[i] = 0, hi[i] = 0; }
   __device__ void add(int i, std::uint64_t q) {
     const SplitWords p = split_words(q);
@@ -119,11 +126,12 @@ struct TileAccumulator<SharedAccumulator::split32> {
 // block writes every node of the tile.
 // A tile block's shared state: the accumulator and the candidate segments laid end to end
 // (seg_first: each segment's first sorted position, seg_pos: its first candidate index).
-template <SharedAccumulator A>
+template <SharedAccumulator A, int E>
 struct TileShared {
-  TileAccumulator<A> acc;
-  int seg_first[kMaxSegments], seg_pos[kMaxSegments];
-  typename cub::BlockScan<int, kTileThreads>::TempStorage scan;
+  static constexpr int kThreads = tile_threads<E>;
+  TileAccumulator<A, E> acc;
+  int seg_first[max_segments<E>], seg_pos[max_segments<E>];
+  typename cub::BlockScan<int, kThreads>::TempStorage scan;
 };
 
 struct TileWork {
@@ -132,14 +140,14 @@ struct TileWork {
 };
 
 // The block's prologue: the accumulator cleared, the segments laid out. Ends with a barrier.
-template <SharedAccumulator A>
+template <SharedAccumulator A, int E>
 __device__ TileWork begin_tile(int tile, const Grid& g, const TileGrid& t, const int* __restrict__ start,
-                               TileShared<A>& sh) {
+                               TileShared<A, E>& sh) {
   TileWork w;
-  w.b = tile_box(t, g, tile);
+  w.b = tile_box<E>(t, g, tile);
   const TileCandidates c = tile_candidates(w.b, g);
   w.ns = c.segments();
-  for (int i = threadIdx.x; i < 3 * kTileNodes; i += kTileThreads) sh.acc.clear(i);
+  for (int i = threadIdx.x; i < 3 * tile_nodes<E>; i += tile_threads<E>) sh.acc.clear(i);
   int first[2] = {0, 0}, len[2] = {0, 0}, pos[2];
   for (int j = 0; j < 2; ++j) {
     const int s = 2 * static_cast<int>(threadIdx.x) + j;
@@ -149,7 +157,7 @@ __device__ TileWork begin_tile(int tile, const Grid& g, const TileGrid& t, const
     first[j] = start[fb];
     len[j] = start[lb + 1] - first[j];
   }
-  cub::BlockScan<int, kTileThreads>(sh.scan).ExclusiveSum(len, pos, w.total);
+  cub::BlockScan<int, tile_threads<E>>(sh.scan).ExclusiveSum(len, pos, w.total);
   for (int j = 0; j < 2; ++j) {
     const int s = 2 * static_cast<int>(threadIdx.x) + j;
     if (s < w.ns) sh.seg_first[s] = first[j], sh.seg_pos[s] = pos[j];
@@ -159,58 +167,58 @@ __device__ TileWork begin_tile(int tile, const Grid& g, const TileGrid& t, const
 }
 
 // Candidate ci < w.total: its marker.
-template <SharedAccumulator A>
-__device__ int candidate_marker(const TileWork& w, const TileShared<A>& sh, const int* __restrict__ sorted, int ci) {
+template <class Shared>
+__device__ int candidate_marker(const TileWork& w, const Shared& sh, const int* __restrict__ sorted, int ci) {
   const int k = segment_at(sh.seg_pos, w.ns, ci);
   return sorted[sh.seg_first[k] + (ci - sh.seg_pos[k])];
 }
 
 // The block's epilogue: every node of the tile from its accumulated words.
-template <class Acc>
+template <int E, class Acc>
 __device__ void write_tile(const Acc& acc, const FixedScale& sc, const Grid& g, const TileBox& b,
                            double* __restrict__ field) {
   const std::size_t N = g.nodes();
-  for (int l = threadIdx.x; l < kTileNodes; l += kTileThreads) {
-    const int x = b.x0 + l % kTileEdge, y = b.y0 + l / kTileEdge % kTileEdge, z = b.z0 + l / (kTileEdge * kTileEdge);
+  for (int l = threadIdx.x; l < tile_nodes<E>; l += tile_threads<E>) {
+    const int x = b.x0 + l % E, y = b.y0 + l / E % E, z = b.z0 + l / (E * E);
     if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
     const std::size_t nd = g.index(x, y, z);
-    const int comp = sc.finite ? kTileNodes : 0;  // non-finite: one count word per node (tile_node_force)
+    const int comp = sc.finite ? tile_nodes<E> : 0;  // non-finite: one count word per node (tile_node_force)
     field[nd] = tile_node_force(acc.sum(l), sc);
     field[N + nd] = tile_node_force(acc.sum(comp + l), sc);
     field[2 * N + nd] = tile_node_force(acc.sum(2 * comp + l), sc);
   }
 }
 
-template <SharedAccumulator A, bool kStrided>
-__global__ void __launch_bounds__(kTileThreads)
+template <SharedAccumulator A, bool kStrided, int E>
+__global__ void __launch_bounds__(tile_threads<E>)
     tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                  const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
-  __shared__ TileShared<A> sh;
+  auto& sh = *reinterpret_cast<TileShared<A, E>*>(tile_smem);
   if (static_cast<int>(blockIdx.x) >= *n) return;
   const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
   const TileBox& b = w.b;
   auto& acc = sh.acc;
   const FixedScale sc = *scale;
-  for (int p = threadIdx.x; p < w.total; p += kTileThreads) {
+  for (int p = threadIdx.x; p < w.total; p += tile_threads<E>) {
     const int m = candidate_marker(w, sh, sorted, kStrided ? warp_strided(p, w.total) : p);
     const TileStencil s = st[m];
     const TileRowMasks r = tile_row_masks(s, g, b);
     if (!(r.x && r.y && r.z)) continue;
     const Vec3 Fm = F[m];
     if (!sc.finite) {  // some force is inf or NaN: count the entries (tile_node_force)
-      for_each_entry_in_tile(s, r, [&](int l, double) { acc.add(l, 1u); });
+      for_each_entry_in_tile<E>(s, r, [&](int l, double) { acc.add(l, 1u); });
       continue;
     }
-    for_each_entry_in_tile(s, r, [&](int l, double D) {
+    for_each_entry_in_tile<E>(s, r, [&](int l, double D) {
       const FixedForce q = quantized_contribution(D, Fm, sc);
       acc.add(l, q.x);
-      acc.add(kTileNodes + l, q.y);
-      acc.add(2 * kTileNodes + l, q.z);
+      acc.add(tile_nodes<E> + l, q.y);
+      acc.add(2 * tile_nodes<E> + l, q.z);
     });
   }
   __syncthreads();
-  write_tile(acc, sc, g, b, field);
+  write_tile<E>(acc, sc, g, b, field);
 }
 
 // The per-entry mapping (TileScatterMapping::entries): each warp takes 16 candidates at a time,
@@ -218,38 +226,43 @@ __global__ void __launch_bounds__(kTileThreads)
 // memory, and its 32 lanes add consecutive entries of that dense range; entry e belongs to the
 // last candidate whose first entry is <= e (segment_at). Prologue and epilogue as tile_scatter.
 constexpr int kBatch = 16;  // candidates per warp and round
-constexpr int kWarps = kTileThreads / 32;
 
 struct EntryRecord {
   PackedEntries p;
   Vec3 F;
 };
 
-template <SharedAccumulator A>
-__global__ void __launch_bounds__(kTileThreads)
+template <SharedAccumulator A, int E>
+struct EntryShared : TileShared<A, E> {
+  static constexpr int kWarps = tile_threads<E> / 32;
+  EntryRecord rec[kWarps][kBatch];
+  int first_entry[kWarps][kBatch];
+};
+
+template <SharedAccumulator A, int E>
+__global__ void __launch_bounds__(tile_threads<E>)
     tile_scatter_entries(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
                          const int* __restrict__ start, const int* __restrict__ sorted,
                          const TileStencil* __restrict__ st, const Vec3* __restrict__ F,
                          const FixedScale* __restrict__ scale, double* __restrict__ field) {
-  __shared__ TileShared<A> sh;
-  __shared__ EntryRecord rec[kWarps][kBatch];
-  __shared__ int first_entry[kWarps][kBatch];
+  using Shared = EntryShared<A, E>;
+  auto& sh = *reinterpret_cast<Shared*>(tile_smem);
   if (static_cast<int>(blockIdx.x) >= *n) return;
-  const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
+  const TileWork w = begin_tile<A, E>(list[blockIdx.x], g, t, start, sh);
   const TileBox& b = w.b;
   auto& acc = sh.acc;
   const FixedScale sc = *scale;
   const int lane = threadIdx.x % 32, warp = threadIdx.x / 32;
-  EntryRecord* R = rec[warp];
-  int* e0 = first_entry[warp];
-  for (int base = warp * kBatch; base < w.total; base += kWarps * kBatch) {
+  EntryRecord* R = sh.rec[warp];
+  int* e0 = sh.first_entry[warp];
+  for (int base = warp * kBatch; base < w.total; base += Shared::kWarps * kBatch) {
     // Lanes 0..15 pack one candidate each; a warp scan gives each its first entry.
     int cnt = 0;
     const int ci = base + lane;
     if (lane < kBatch && ci < w.total) {
       const int m = candidate_marker(w, sh, sorted, ci);
       const TileStencil s = st[m];
-      pack_entries(s, tile_row_masks(s, g, b), R[lane].p);
+      pack_entries<E>(s, tile_row_masks(s, g, b), R[lane].p);
       R[lane].F = F[m];
       cnt = R[lane].p.count();
     }
@@ -272,23 +285,56 @@ __global__ void __launch_bounds__(kTileThreads)
       }
       const FixedForce q = quantized_contribution(D, R[j].F, sc);
       acc.add(l, q.x);
-      acc.add(kTileNodes + l, q.y);
-      acc.add(2 * kTileNodes + l, q.z);
+      acc.add(tile_nodes<E> + l, q.y);
+      acc.add(2 * tile_nodes<E> + l, q.z);
     }
     __syncwarp();
   }
   __syncthreads();
-  write_tile(acc, sc, g, b, field);
+  write_tile<E>(acc, sc, g, b, field);
 }
 
 unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) / b); }
+
+// The scatter kernel for the switches, with its dynamic shared memory allowed.
+template <int E>
+struct ScatterLaunch {
+  void (*kernel)(const int*, const int*, Grid, TileGrid, const int*, const int*, const TileStencil*, const Vec3*,
+                 const FixedScale*, double*);
+  std::size_t smem;
+};
+
+template <int E>
+ScatterLaunch<E> scatter_kernel(SharedAccumulator acc, TileScatterMapping mapping) {
+  using SA = SharedAccumulator;
+  const bool split = acc == SA::split32;
+  ScatterLaunch<E> l;
+  if (mapping == TileScatterMapping::entries) {
+    l.kernel = split ? tile_scatter_entries<SA::split32, E> : tile_scatter_entries<SA::u64, E>;
+    l.smem = split ? sizeof(EntryShared<SA::split32, E>) : sizeof(EntryShared<SA::u64, E>);
+  } else {
+    const bool str = mapping == TileScatterMapping::strided_candidates;
+    l.kernel = split ? (str ? tile_scatter<SA::split32, true, E> : tile_scatter<SA::split32, false, E>)
+                     : (str ? tile_scatter<SA::u64, true, E> : tile_scatter<SA::u64, false, E>);
+    l.smem = split ? sizeof(TileShared<SA::split32, E>) : sizeof(TileShared<SA::u64, E>);
+  }
+  static bool allowed[2][3] = {};  // per accumulator and mapping, once per process and edge
+  bool& done = allowed[split][static_cast<int>(mapping)];
+  if (!done)
+    RBC_CUDA_CHECK(cudaFuncSetAttribute(l.kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, static_cast<int>(l.smem)));
+  done = true;
+  return l;
+}
 
 }  // namespace
 
 struct GpuTiledSpreader::Impl {
   explicit Impl(const Grid& grid) : g(grid), t(tile_grid(grid)), nbins(bin_count(grid)), scale(grid) {}
+  template <int E>
+  void spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field);
   Grid g;
-  TileGrid t;
+  TileGrid t;  // of the current edge
+  int edge = kTileEdge;
   std::size_t nbins;
   DeviceFixedScale scale;
   StageClock<4> clock;  // phases (set_phase_timing)
@@ -307,7 +353,7 @@ GpuTiledSpreader::GpuTiledSpreader(const Grid& g) {
   if (bin_count(g) >= static_cast<std::size_t>(INT_MAX)) throw std::length_error("tiled spreading: too many lattice nodes");
   d_ = std::make_unique<Impl>(g);
   Impl& s = *d_;
-  const int nt = s.t.count();
+  const int nt = s.t.count();  // the most tiles (8^3)
   for (DeviceBuffer<int>* b : {&s.list, &s.prev_list}) b->resize(nt);
   s.count.resize(s.nbins + 1);  // count[nbins] stays 0: start[nbins] = M
   RBC_CUDA_CHECK(cudaMemset(s.count.data(), 0, (s.nbins + 1) * sizeof(int)));
@@ -325,8 +371,15 @@ GpuTiledSpreader::GpuTiledSpreader(const Grid& g) {
 GpuTiledSpreader::~GpuTiledSpreader() = default;
 
 void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field) {
-  Impl& s = *d_;
-  const Grid& g = s.g;
+  if (d_->edge == 16)
+    d_->spread<16>(d_X, d_F, M, d_field);
+  else
+    d_->spread<kTileEdge>(d_X, d_F, M, d_field);
+}
+
+template <int E>
+void GpuTiledSpreader::Impl::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field) {
+  Impl& s = *this;
   const int nt = s.t.count();
   if (s.clear_all) {
     RBC_CUDA_CHECK(cudaMemsetAsync(d_field, 0, 3 * g.nodes() * sizeof(double)));
@@ -342,7 +395,7 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
   }
   s.clock.begin(0);
   if (M > 0) {
-    stencils<<<blocks(M, 256), 256>>>(d_X, d_F, M, g, s.t, s.st.data(), s.bin.data(), s.rank.data(),
+    stencils<E><<<blocks(M, 256), 256>>>(d_X, d_F, M, g, s.t, s.st.data(), s.bin.data(), s.rank.data(),
                                        s.count.data(), s.active.data(), s.scale.maxima());
     RBC_CUDA_CHECK_LAUNCH();
   }
@@ -356,21 +409,15 @@ void GpuTiledSpreader::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d
     RBC_CUDA_CHECK_LAUNCH();
   }
   s.clock.next(1);
-  zero_stale<<<nt, kTileThreads>>>(s.prev_list.data(), s.prev_n.data(), s.active.data(), g, s.t, d_field);
+  zero_stale<E><<<nt, 256>>>(s.prev_list.data(), s.prev_n.data(), s.active.data(), g, s.t, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   RBC_CUDA_CHECK(cudaMemsetAsync(s.n.data(), 0, sizeof(int)));
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(2);
-  const bool split = s.accumulator == SharedAccumulator::split32;
-  const auto kernel =
-      s.mapping == TileScatterMapping::entries
-          ? (split ? tile_scatter_entries<SharedAccumulator::split32> : tile_scatter_entries<SharedAccumulator::u64>)
-      : s.mapping == TileScatterMapping::strided_candidates
-          ? (split ? tile_scatter<SharedAccumulator::split32, true> : tile_scatter<SharedAccumulator::u64, true>)
-          : (split ? tile_scatter<SharedAccumulator::split32, false> : tile_scatter<SharedAccumulator::u64, false>);
-  kernel<<<nt, kTileThreads>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(), s.st.data(), d_F,
-                               s.scale.device(), d_field);
+  const ScatterLaunch<E> l = scatter_kernel<E>(s.accumulator, s.mapping);
+  l.kernel<<<nt, tile_threads<E>, l.smem>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(),
+                                           s.st.data(), d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(3);
   std::swap(s.list, s.prev_list);
@@ -392,6 +439,14 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
 void GpuTiledSpreader::set_scatter_mapping(TileScatterMapping m) { d_->mapping = m; }
+
+void GpuTiledSpreader::set_tile_edge(int edge) {
+  if (edge != 8 && edge != 16) throw std::invalid_argument("tiled spreading: tile edge must be 8 or 16");
+  if (edge == d_->edge) return;
+  d_->edge = edge;
+  d_->t = edge == 16 ? tile_grid<16>(d_->g) : tile_grid<8>(d_->g);
+  d_->clear_all = true;  // the previous call's tiles are of the other edge: zero the whole field
+}
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
 

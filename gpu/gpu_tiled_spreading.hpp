@@ -59,6 +59,9 @@ class GpuTiledSpreader {
   void set_shared_accumulator(SharedAccumulator a);
   // How a tile's work is laid over its threads (a benchmark switch; the same bits).
   void set_scatter_mapping(TileScatterMapping m);
+  // Tiles of 8^3 nodes (the default) or 16^3 (a benchmark switch: fewer candidates per marker,
+  // 98 kB of shared accumulator per block; the same bits). Other values: std::invalid_argument.
+  void set_tile_edge(int edge);
 
   // The fixed-point scale of the last call (synchronises; tests).
   ibm::FixedScale last_scale() const;

@@ -302,18 +302,22 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   struct Variant {
     gpu::SharedAccumulator acc;
     Map mapping;
+    int edge;
   };
-  for (const Variant v : {Variant{gpu::SharedAccumulator::split32, Map::candidates},
-                          Variant{gpu::SharedAccumulator::u64, Map::candidates},
-                          Variant{gpu::SharedAccumulator::split32, Map::strided_candidates},
-                          Variant{gpu::SharedAccumulator::split32, Map::entries},
-                          Variant{gpu::SharedAccumulator::u64, Map::entries}})
+  for (const Variant v : {Variant{gpu::SharedAccumulator::split32, Map::candidates, 8},
+                          Variant{gpu::SharedAccumulator::u64, Map::candidates, 8},
+                          Variant{gpu::SharedAccumulator::split32, Map::strided_candidates, 8},
+                          Variant{gpu::SharedAccumulator::split32, Map::entries, 8},
+                          Variant{gpu::SharedAccumulator::u64, Map::entries, 8},
+                          Variant{gpu::SharedAccumulator::split32, Map::candidates, 16},
+                          Variant{gpu::SharedAccumulator::split32, Map::entries, 16}})
     for (const Grid& g : grids)
       for (int M : {1, 7, 1001, 5000}) {
         const gpu::SharedAccumulator acc = v.acc;
         gpu::GpuTiledSpreader tiled(g);
         tiled.set_shared_accumulator(acc);
         tiled.set_scatter_mapping(v.mapping);
+        tiled.set_tile_edge(v.edge);
         gpu::GpuImmersedBoundary ib(g);
         const auto X = markers(g, M, 21u + M);
         const auto F = random_vectors(X.size(), 1.0, 22u + M);
@@ -326,7 +330,8 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32") +
                                (v.mapping == Map::strided_candidates ? ", strided"
                                 : v.mapping == Map::entries            ? ", per entry"
-                                                                       : "");
+                                                                       : "") +
+                               (v.edge == 16 ? ", 16^3 tiles" : "");
         const auto d = test::compare(ft, fr);
         w.add(d);
         expect_agree(d, "tiled spreading " + at);
@@ -364,6 +369,7 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   }
   const Grid g{17, 11, 13};
   gpu::GpuTiledSpreader tiled(g);
+  EXPECT_THROW(tiled.set_tile_edge(12), std::invalid_argument) << "only 8 and 16";
   gpu::DeviceBuffer<double> field;
   field.upload(std::vector<double>(3 * g.nodes(), 7.0));  // the first call must clear it all
   gpu::DeviceBuffer<Vec3> dX, dF;
