@@ -221,11 +221,12 @@ __global__ void __launch_bounds__(tile_threads<E>)
   write_tile<E>(acc, sc, g, b, field);
 }
 
-// The per-entry mapping (TileScatterMapping::entries): each warp takes 16 candidates at a time,
+// The per-entry mapping (TileScatterMapping::entries): each warp takes 32 candidates at a time,
 // packs their entries in the tile (core/ibm/tiled_scatter.hpp: pack_entries) into shared
 // memory, and its 32 lanes add consecutive entries of that dense range; entry e belongs to the
 // last candidate whose first entry is <= e (segment_at). Prologue and epilogue as tile_scatter.
-constexpr int kBatch = 16;  // candidates per warp and round
+constexpr int kBatch = 32;  // candidates per warp and round: one per lane
+static_assert(kBatch == 32, "the warp scan and the packing take one candidate per lane");
 
 struct EntryRecord {
   PackedEntries p;
@@ -256,10 +257,10 @@ __global__ void __launch_bounds__(tile_threads<E>)
   EntryRecord* R = sh.rec[warp];
   int* e0 = sh.first_entry[warp];
   for (int base = warp * kBatch; base < w.total; base += Shared::kWarps * kBatch) {
-    // Lanes 0..15 pack one candidate each; a warp scan gives each its first entry.
+    // Each lane packs one candidate; a warp scan gives each its first entry.
     int cnt = 0;
     const int ci = base + lane;
-    if (lane < kBatch && ci < w.total) {
+    if (ci < w.total) {
       const int m = candidate_marker(w, sh, sorted, ci);
       const TileStencil s = st[m];
       pack_entries<E>(s, tile_row_masks(s, g, b), R[lane].p);
@@ -272,7 +273,7 @@ __global__ void __launch_bounds__(tile_threads<E>)
       if (lane >= o) incl += v;
     }
     const int entries = __shfl_sync(0xffffffffu, incl, 31);
-    if (lane < kBatch) e0[lane] = incl - cnt;
+    e0[lane] = incl - cnt;
     __syncwarp();
     for (int e = lane; e < entries; e += 32) {
       const int j = segment_at(e0, kBatch, e);

@@ -31,7 +31,7 @@ enum class SharedAccumulator { u64, split32 };
 //  - candidates: a thread per candidate, consecutive candidates on neighbouring lanes, each
 //    walking its rows in the tile (the default);
 //  - strided_candidates: the same, the lanes' candidates warp_strided (total/32 apart);
-//  - entries: each warp packs 16 candidates' entries (pack_entries) into one dense range and
+//  - entries: each warp packs 32 candidates' entries (pack_entries) into one dense range and
 //    its lanes take consecutive entries: every lane busy, no divergent row walks.
 enum class TileScatterMapping { candidates, strided_candidates, entries };
 
