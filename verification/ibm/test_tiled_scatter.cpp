@@ -293,3 +293,28 @@ TEST(TiledScatter, PackedEntriesAreTheRowsInMixedRadix) {
         for (int l = 0; l < kTileNodes; ++l) ASSERT_LE(seen[l], 1) << "an entry visited twice";
       }
 }
+
+// segment_at finds the owner of a position in ranges laid end to end, empty ranges included
+// (they share their successor's first position): the candidate segments of a tile
+// (tile_scatter) and a warp's packed candidates (tile_scatter_entries, 32 counts of 0..64).
+TEST(TiledScatter, SegmentAtFindsTheOwnerPastEmptyRanges) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> count(0, 64), coin(0, 2);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 32;
+    std::vector<int> len(n), pos(n);
+    int total = 0;
+    for (int j = 0; j < n; ++j) {
+      len[j] = coin(rng) == 0 ? 0 : count(rng);  // a third empty
+      pos[j] = total;
+      total += len[j];
+    }
+    for (int e = 0; e < total; ++e) {
+      const int j = segment_at(pos.data(), n, e);
+      ASSERT_TRUE(pos[j] <= e && e < pos[j] + len[j]) << "trial " << trial << ", position " << e;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10000);
+}
