@@ -261,7 +261,8 @@ void DeviceCellSystem::set_scatter_mapping(TileScatterMapping m) {
 }
 
 void DeviceCellSystem::set_tile_edge(int edge) {
-  if (d_->tiled) d_->tiled->set_tile_edge(edge);  // throws for an edge other than 8 or 16
+  if (edge != 8 && edge != 16) throw std::invalid_argument("tiled spreading: tile edge must be 8 or 16");
+  if (d_->tiled) d_->tiled->set_tile_edge(edge);
   d_->tile_edge = edge;
 }
 

@@ -367,7 +367,9 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         EXPECT_EQ(nans > 0, bad != 1.0) << "NaN exactly where the reference has it";
       }
   }
-  const Grid g{17, 11, 13};
+  // Several tiles per axis for both edges (8^3: 5 x 3 x 5, 16^3: 3 x 2 x 3), the edge switched
+  // on the same field (its first call clears the field), tiles going stale as markers go.
+  const Grid g{40, 20, 36};
   gpu::GpuTiledSpreader tiled(g);
   EXPECT_THROW(tiled.set_tile_edge(12), std::invalid_argument) << "only 8 and 16";
   gpu::DeviceBuffer<double> field;
@@ -375,7 +377,13 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
   gpu::DeviceBuffer<Vec3> dX, dF;
   const auto X0 = markers(g, 1001, 41);
   int step = 0;
-  for (int M : {1001, 7, 0, 500, 1001}) {
+  struct Call {
+    int M, edge;
+  };
+  for (const Call call : {Call{1001, 8}, Call{7, 8}, Call{0, 8}, Call{500, 8}, Call{1001, 16}, Call{7, 16},
+                          Call{600, 16}, Call{300, 8}}) {
+    const int M = call.M;
+    tiled.set_tile_edge(call.edge);
     std::vector<Vec3> X(X0.begin(), X0.begin() + M);
     for (Vec3& p : X) p = p + static_cast<double>(step) * Vec3{0.7, 0.0, -1.3};  // moving, Y kept
     const auto F = random_vectors(X.size(), 1.0, 60u + step);
@@ -387,7 +395,8 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
     reference::spread_forces(g, X, F, fr);
     const auto d = test::compare(f, fr);
     w.add(d);
-    expect_agree(d, "tiled spreading, call " + std::to_string(step) + ", M = " + std::to_string(M));
+    expect_agree(d, "tiled spreading, call " + std::to_string(step) + ", M = " + std::to_string(M) + ", " +
+                        std::to_string(call.edge) + "^3 tiles");
     ++step;
   }
   std::printf("  [%s] tiled spreading: max %llu ULP, max rel %.3e\n", gpu::build_policy().c_str(),
