@@ -23,7 +23,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "benchmarks/gpu_timing.cuh"
@@ -151,19 +154,28 @@ int main(int argc, char** argv) {
   const double ms_fluid_forced = bench::time_events([&](int k) { for (int r = 0; r < k; ++r) fluid->step(c.walls); },
                                                     kSteps, 1, kRepeats);
   const double K = static_cast<double>(stl.steps);
-  // Same-process A/B of the benchmark switch (same results): the tiles' 64-bit shared
-  // accumulator (a compare-and-swap loop on Hopper) instead of the split one.
-  cells.set_shared_accumulator(gpu::SharedAccumulator::u64);
-  const auto [ms_tiled_u64, st_u64] = measure(Spreading::tiled, "tiles, 64-bit shared accumulator");
-  cells.set_shared_accumulator(gpu::SharedAccumulator::split32);
-  cells.set_scatter_mapping(gpu::TileScatterMapping::strided_candidates);
-  const auto [ms_tiled_str, st_str] = measure(Spreading::tiled, "tiles, warp-strided candidates");
-  cells.set_scatter_mapping(gpu::TileScatterMapping::entries);
-  const auto [ms_tiled_ent, st_ent] = measure(Spreading::tiled, "tiles, per-entry lanes");
-  cells.set_scatter_mapping(gpu::TileScatterMapping::candidates);
-  cells.set_tile_edge(16);
-  const auto [ms_tiled_16, st_16] = measure(Spreading::tiled, "tiles of 16^3");
-  cells.set_tile_edge(8);
+  // Same-process A/B of the tiles' benchmark switches against the default (same results;
+  // docs/gpu.md): each switched on alone. BENCH_COUPLED_NO_AB=1 leaves them out (shorter runs).
+  using Map = gpu::TileScatterMapping;
+  struct Switch {
+    std::string name;
+    std::function<void(bool)> set;
+    double ms = 0;
+    gpu::CellStageTimes t{};
+  };
+  std::vector<Switch> switches = {
+      {"64-bit shared accumulator",
+       [&](bool on) { cells.set_shared_accumulator(on ? gpu::SharedAccumulator::u64 : gpu::SharedAccumulator::split32); }},
+      {"warp-strided candidates", [&](bool on) { cells.set_scatter_mapping(on ? Map::strided_candidates : Map::candidates); }},
+      {"per-entry lanes", [&](bool on) { cells.set_scatter_mapping(on ? Map::entries : Map::candidates); }},
+      {"tiles of 16^3", [&](bool on) { cells.set_tile_edge(on ? 16 : 8); }}};
+  if (std::getenv("BENCH_COUPLED_NO_AB")) switches.clear();
+  for (Switch& w : switches) {
+    w.set(true);
+    const std::string label = "tiles, " + w.name;
+    std::tie(w.ms, w.t) = measure(Spreading::tiled, label.c_str());
+    w.set(false);
+  }
   const auto [ms_coupled, st] = measure(Spreading::gather);
   const double mem3 = free_bytes();
   const auto [ms_coupled_atomic, sa] = measure(Spreading::atomic);
@@ -207,10 +219,8 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
               ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, 64-bit shared accumulator", ms_tiled_u64, ms_tiled_u64 / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, warp-strided candidates", ms_tiled_str, ms_tiled_str / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, per-entry lanes", ms_tiled_ent, ms_tiled_ent / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f\n", "  same, tiles of 16^3", ms_tiled_16, ms_tiled_16 / ms_fluid);
+  for (const Switch& w : switches)
+    std::printf("  %-34s %10.4f %10.2f\n", ("  same, " + w.name).c_str(), w.ms, w.ms / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, sorted gather", ms_coupled, ms_coupled / ms_fluid);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, atomic spreading", ms_coupled_atomic,
               ms_coupled_atomic / ms_fluid);
@@ -229,14 +239,9 @@ int main(int argc, char** argv) {
   spread_line("spreading, sorted", st.spreading, B_spread);
   spread_line("spreading, atomic", sa.spreading, B_atomic);
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);
-  std::printf("  %-22s %9.4f ms (tiles, split accumulator) against %9.4f ms (64-bit accumulator)\n",
-              "A/B: spreading", stl.spreading / K, st_u64.spreading / static_cast<double>(st_u64.steps));
-  std::printf("  %-22s %9.4f ms (tiles, consecutive candidates) against %9.4f ms (warp-strided)\n", "A/B: spreading",
-              stl.spreading / K, st_str.spreading / static_cast<double>(st_str.steps));
-  std::printf("  %-22s %9.4f ms (tiles, consecutive candidates) against %9.4f ms (per-entry lanes)\n", "A/B: spreading",
-              stl.spreading / K, st_ent.spreading / static_cast<double>(st_ent.steps));
-  std::printf("  %-22s %9.4f ms (tiles of 8^3) against %9.4f ms (16^3)\n", "A/B: spreading", stl.spreading / K,
-              st_16.spreading / static_cast<double>(st_16.steps));
+  for (const Switch& w : switches)  // the default: 8^3 tiles, a thread per candidate, split words
+    std::printf("  %-22s %9.4f ms (default tiles) against %9.4f ms (%s)\n", "A/B: spreading", stl.spreading / K,
+                w.t.spreading / static_cast<double>(w.t.steps), w.name.c_str());
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);
