@@ -261,7 +261,7 @@ void DeviceCellSystem::set_scatter_mapping(TileScatterMapping m) {
 }
 
 void DeviceCellSystem::set_tile_edge(int edge) {
-  if (edge != 8 && edge != 16) throw std::invalid_argument("tiled spreading: tile edge must be 8 or 16");
+  GpuTiledSpreader::check_tile_edge(edge);
   if (d_->tiled) d_->tiled->set_tile_edge(edge);
   d_->tile_edge = edge;
 }

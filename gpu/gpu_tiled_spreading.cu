@@ -79,8 +79,8 @@ __global__ void __launch_bounds__(256) zero_stale(const int* __restrict__ list, 
   const TileBox b = tile_box<E>(t, g, tile);
   const std::size_t N = g.nodes();
   for (int l = threadIdx.x; l < tile_nodes<E>; l += blockDim.x) {
-    const int x = b.x0 + l % E, y = b.y0 + l / E % E, z = b.z0 + l / (E * E);
-    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
+    int x, y, z;
+    if (!tile_node<E>(b, l, x, y, z)) continue;
     const std::size_t n = g.index(x, y, z);
     field[n] = 0.0, field[N + n] = 0.0, field[2 * N + n] = 0.0;
   }
@@ -179,8 +179,8 @@ __device__ void write_tile(const Acc& acc, const FixedScale& sc, const Grid& g, 
                            double* __restrict__ field) {
   const std::size_t N = g.nodes();
   for (int l = threadIdx.x; l < tile_nodes<E>; l += tile_threads<E>) {
-    const int x = b.x0 + l % E, y = b.y0 + l / E % E, z = b.z0 + l / (E * E);
-    if (x >= b.x1 || y >= b.y1 || z >= b.z1) continue;
+    int x, y, z;
+    if (!tile_node<E>(b, l, x, y, z)) continue;
     const std::size_t nd = g.index(x, y, z);
     const int comp = sc.finite ? tile_nodes<E> : 0;  // non-finite: one count word per node (tile_node_force)
     field[nd] = tile_node_force(acc.sum(l), sc);
@@ -298,7 +298,6 @@ __global__ void __launch_bounds__(tile_threads<E>)
 unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) / b); }
 
 // The scatter kernel for the switches, with its dynamic shared memory allowed.
-template <int E>
 struct ScatterLaunch {
   void (*kernel)(const int*, const int*, Grid, TileGrid, const int*, const int*, const TileStencil*, const Vec3*,
                  const FixedScale*, double*);
@@ -306,10 +305,10 @@ struct ScatterLaunch {
 };
 
 template <int E>
-ScatterLaunch<E> scatter_kernel(SharedAccumulator acc, TileScatterMapping mapping) {
+ScatterLaunch scatter_kernel(SharedAccumulator acc, TileScatterMapping mapping) {
   using SA = SharedAccumulator;
   const bool split = acc == SA::split32;
-  ScatterLaunch<E> l;
+  ScatterLaunch l;
   if (mapping == TileScatterMapping::entries) {
     l.kernel = split ? tile_scatter_entries<SA::split32, E> : tile_scatter_entries<SA::u64, E>;
     l.smem = split ? sizeof(EntryShared<SA::split32, E>) : sizeof(EntryShared<SA::u64, E>);
@@ -416,7 +415,7 @@ void GpuTiledSpreader::Impl::spread(const Vec3* d_X, const Vec3* d_F, int M, dou
   compact<<<blocks(nt, 256), 256>>>(s.active.data(), nt, s.list.data(), s.n.data());
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(2);
-  const ScatterLaunch<E> l = scatter_kernel<E>(s.accumulator, s.mapping);
+  const ScatterLaunch l = scatter_kernel<E>(s.accumulator, s.mapping);
   l.kernel<<<nt, tile_threads<E>, l.smem>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(),
                                            s.st.data(), d_F, s.scale.device(), d_field);
   RBC_CUDA_CHECK_LAUNCH();
@@ -441,8 +440,12 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
 void GpuTiledSpreader::set_scatter_mapping(TileScatterMapping m) { d_->mapping = m; }
 
-void GpuTiledSpreader::set_tile_edge(int edge) {
+void GpuTiledSpreader::check_tile_edge(int edge) {
   if (edge != 8 && edge != 16) throw std::invalid_argument("tiled spreading: tile edge must be 8 or 16");
+}
+
+void GpuTiledSpreader::set_tile_edge(int edge) {
+  check_tile_edge(edge);
   if (edge == d_->edge) return;
   d_->edge = edge;
   d_->t = edge == 16 ? tile_grid<16>(d_->g) : tile_grid<8>(d_->g);

@@ -62,6 +62,7 @@ class GpuTiledSpreader {
   // Tiles of 8^3 nodes (the default) or 16^3 (a benchmark switch: fewer candidates per marker,
   // 98 kB of shared accumulator per block; the same bits). Other values: std::invalid_argument.
   void set_tile_edge(int edge);
+  static void check_tile_edge(int edge);  // the same std::invalid_argument, without a spreader
 
   // The fixed-point scale of the last call (synchronises; tests).
   ibm::FixedScale last_scale() const;

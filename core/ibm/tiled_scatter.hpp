@@ -78,6 +78,13 @@ RBC_HD_INLINE TileBox tile_box(const TileGrid& t, const Grid& g, int tile) {
   return b;
 }
 
+// Node l < E^3 of the tile (x fastest): its coordinates; false past the grid's far faces.
+template <int E = kTileEdge>
+RBC_HD_INLINE bool tile_node(const TileBox& b, int l, int& x, int& y, int& z) {
+  x = b.x0 + l % E, y = b.y0 + l / E % E, z = b.z0 + l / (E * E);
+  return x < b.x1 && y < b.y1 && z < b.z1;
+}
+
 // ---- the tile's candidates: runs of bins ---------------------------------------------------
 
 // First nodes along a periodic axis whose stencil reaches [a0, a1): a0 - 3 .. a1 - 1 wrapped,

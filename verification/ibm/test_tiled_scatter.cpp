@@ -118,8 +118,8 @@ std::vector<double> tiled_spread(const Grid& g, const std::vector<Vec3>& X, cons
       for_each_entry<E>(how, b.st[m], r, [&](int l, double D) { add_fixed(acc[l], quantized_contribution(D, F[m], sc)); });
     });
     for (int l = 0; l < tile_nodes<E>; ++l) {
-      const int x = box.x0 + l % E, y = box.y0 + l / E % E, z = box.z0 + l / (E * E);
-      if (x >= box.x1 || y >= box.y1 || z >= box.z1) continue;
+      int x, y, z;
+      if (!tile_node<E>(box, l, x, y, z)) continue;
       const std::size_t n = g.index(x, y, z);
       field[n] = tile_node_force(acc[l].x, sc);
       field[N + n] = tile_node_force(acc[l].y, sc);
