@@ -25,17 +25,24 @@ struct Steady {
   double D, theta_over_pi;
 };
 
+// The fluid and box of capsule_shear.toml, or of the Stokes-limit cases
+// (data/validation/capsule_stokes_limit.cases: Re = 0.05, box 10 x 12 x 10 a0).
+struct FluidBox {
+  double tau0 = 1.0, Re = 0.2, H = 8.0, Lx = 6.0, Lz = 8.0;
+};
+
 // capsule_shear.toml with the given resolution, law and Ca0; D and theta at the end of t_end.
-Steady run_capsule(int a0, int level, const std::string& law, double Ca0, double t_end) {
-  char text[512];
+Steady run_capsule(int a0, int level, const std::string& law, double Ca0, double t_end, FluidBox f = {}) {
+  char text[640];
   std::snprintf(text, sizeof text, R"(
 [domain]
 a0_nodes = %d
-H = 8.0
-Lx = 6.0
-Lz = 8.0
+H = %g
+Lx = %g
+Lz = %g
 [fluid]
-Re = 0.2
+Re = %g
+tau0 = %g
 [shear]
 mode = "steady"
 t_end = %g
@@ -52,14 +59,15 @@ kb = 0.0
 [output]
 vtk = false
 )",
-                a0, t_end, level, law.c_str(), Ca0);
+                a0, f.H, f.Lx, f.Lz, f.Re, f.tau0, t_end, level, law.c_str(), Ca0);
   omp_set_num_threads(2);
   const auto s = scene::load_scene_text(text, "capsule");
   const auto u = derive_units(s);
   reference::LbmSolver solver(u.grid, u.tau0);
   run::initialise_at_rest(solver);
   reference::CellSystem cells(s, u);
-  const std::string dir = testing::TempDir() + "capsule_validation_" + std::to_string(a0) + "_" + law;
+  const std::string dir = testing::TempDir() + "capsule_validation_" + std::to_string(a0) + "_" + law + "_tau" +
+                          std::to_string(f.tau0);
   const run::RunResult r = run::run_scene(s, u, solver, {dir, 2, false}, &cells);
   return {r.last.taylor_D, r.last.theta / M_PI};
 }
@@ -92,4 +100,30 @@ TEST(CapsuleValidationLong, NeoHookeanCa03AgainstBoundaryIntegral) {
   std::printf("a0 = 8, level 4, Ca0 = 0.3: D = %.5f vs 0.384 (%+.1f%%), theta/pi = %.4f\n", st.D,
               100 * (st.D / 0.384 - 1), st.theta_over_pi);
   EXPECT_NEAR(st.D / 0.384, 1.0, 0.10);
+}
+
+// tau0 = 2 instead of 1 (docs/accuracy.md, section 7): the immersed boundary's offset depends on
+// the relaxation time, and at tau0 = 2 it nearly vanishes for D. a0 = 6, level 3, Ca0 = 0.05,
+// 3 units of strain: measured D = 0.10588 at strain 3 (+1.6% against the small-deformation
+// value) and 0.10442 over strain (5, 6] (+0.2%; data/validation/capsule_tau2_resolution.csv),
+// against +12.4% at tau0 = 1 (capsule_resolution.csv). Bound: the issue-6 target, 5%; fails if
+// the cancellation is lost.
+TEST(CapsuleValidation, RelaxationTimeTwoRemovesMostOfTheOffset) {
+  const double Ca0 = 0.05, D_theory = 25.0 / 12.0 * Ca0;
+  const Steady st = run_capsule(6, 3, "neo-hookean", Ca0, 3.0, FluidBox{2.0});
+  std::printf("a0 = 6, level 3, tau0 = 2: D = %.5f (theory %.5f, %+.1f%%), theta/pi = %.4f\n", st.D, D_theory,
+              100 * (st.D / D_theory - 1), st.theta_over_pi);
+  EXPECT_NEAR(st.D / D_theory, 1.0, 0.05);
+  EXPECT_LT(st.theta_over_pi, 0.25);
+}
+
+// a0 = 8, level 4, tau0 = 2 in the Stokes-limit set-up (Re = 0.05, box 10 x 12 x 10 a0) against
+// Ramanujan & Pozrikidis 1998 at Ca0 = 0.15 (Ca_Es = 0.05; D = 0.261, digitized to +-0.005,
+// data/validation/capsule_bi_literature.csv). Measured +3.3% over strain (5, 6]
+// (data/validation/capsule_tau2_rp98.csv, 6 min on one core). Bound: the issue-6 target, 5%.
+TEST(CapsuleValidationLong, RelaxationTimeTwoStokesLimitAgainstBoundaryIntegral) {
+  const Steady st = run_capsule(8, 4, "neo-hookean", 0.15, 6.0, FluidBox{2.0, 0.05, 12.0, 10.0, 10.0});
+  std::printf("a0 = 8, level 4, tau0 = 2, Re = 0.05, large box, Ca0 = 0.15: D = %.5f vs 0.261 (%+.1f%%)\n", st.D,
+              100 * (st.D / 0.261 - 1));
+  EXPECT_NEAR(st.D / 0.261, 1.0, 0.05);
 }
