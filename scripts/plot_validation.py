@@ -8,7 +8,8 @@ LITERATURE.csv is data/validation/capsule_bi_literature.csv (Ca0 in the Gs conve
 Left: steady Taylor deformation D against Ca0 = mu0 gamma_dot a0 / Gs, this code (lines) and
 the boundary-integral literature (markers), with the small-deformation line D = 25/12 Ca0
 (Barthes-Biesel & Rallison 1981). Right: inclination theta/pi. MORE.csv (other sweeps, e.g.
-data/validation/capsule_rp98_a12.csv): their neo-Hookean rows as open markers, one per a0.
+data/validation/capsule_rp98_a12.csv): their neo-Hookean rows as open markers, one kind per
+(a0, tau0, Re).
 """
 import csv
 import sys
@@ -43,12 +44,18 @@ def main():
             th = [(p[0], float(p[2])) for p in pts if p[2]]
             if th:
                 bx.plot([p[0] for p in th], [p[1] for p in th], "s", mfc="none", color=col)
-    for i, a0 in enumerate(sorted({int(r["a0_nodes"]) for r in more})):
+    def group(r):  # (a0, tau0, Re): the Stokes-limit cases run at Re = 0.05 in a larger box
+        return int(r["a0_nodes"]), float(r.get("tau0") or 1.0), float(r["Re"])
+
+    for i, (a0, tau0, Re) in enumerate(sorted({group(r) for r in more})):
         pts = sorted((float(r["Ca0"]), float(r["taylor_D"]), float(r["theta_over_pi"]))
-                     for r in more if int(r["a0_nodes"]) == a0)
-        mk = "v^D<>"[i % 5]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, mfc="none", color="C2", label=f"rbcrheo NH, a0={a0}")
-        bx.plot([p[0] for p in pts], [p[2] for p in pts], mk, mfc="none", color="C2")
+                     for r in more if group(r) == (a0, tau0, Re))
+        mk = "v^D<>ph"[i % 7]
+        col = "C2" if tau0 == 1.0 else "C3"
+        lab = f"rbcrheo NH, a0={a0}" + ("" if tau0 == 1.0 else f", tau0={tau0:g}")
+        lab += "" if Re == 0.2 else f", Re={Re:g}, large box"
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, mfc="none", color=col, label=lab)
+        bx.plot([p[0] for p in pts], [p[2] for p in pts], mk, mfc="none", color=col)
     ca = [0, 0.2]
     ax.plot(ca, [25 / 12 * c for c in ca], "k--", lw=1, label="25/12 Ca0 (small deformation)")
     ax.set_xlabel("Ca0 = mu0 gamma_dot a0 / Gs")
