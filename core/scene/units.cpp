@@ -114,6 +114,12 @@ LatticeUnits derive_units(const scene::Scene& s) {
   if (s.count == 1) {
     // The cell (radius a0, plus the 2-node IBM support) must fit between the walls.
     const double reach = 1.0 + 2.0 / s.a0_nodes;
+    if (reach > s.H / 2) {  // no y fits: the gap itself is too narrow
+      o << "scene key domain.H = " << s.H << ": a cell of radius 1 a0 and its 2-node immersed-boundary support need "
+        << 2 * reach << " a0 between the walls; allowed: domain.H >= " << 2 * reach << " (at domain.a0_nodes = "
+        << s.a0_nodes << ")";
+      throw InputError(o.str());
+    }
     if (std::fabs(s.y) + reach > s.H / 2) {
       o << "scene key cells.y = " << s.y << ": the cell and its 2-node immersed-boundary support reach "
         << std::fabs(s.y) + reach << " a0 from the mid-plane, beyond the wall at H/2 = " << s.H / 2
@@ -123,7 +129,7 @@ LatticeUnits derive_units(const scene::Scene& s) {
     if (s.Lx < 2 + 4.0 / s.a0_nodes || s.Lz < 2 + 4.0 / s.a0_nodes) {
       o << "scene keys domain.Lx = " << s.Lx << ", domain.Lz = " << s.Lz
         << ": a cell of diameter 2 a0 and its immersed-boundary support need at least " << 2 + 4.0 / s.a0_nodes
-        << " a0 in x and z";
+        << " a0 in x and z; allowed: domain.Lx, domain.Lz >= " << 2 + 4.0 / s.a0_nodes;
       throw InputError(o.str());
     }
   }
