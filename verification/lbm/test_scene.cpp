@@ -109,6 +109,9 @@ TEST(Units, RefusesUnstableOrIllPosedCombinations) {
   EXPECT_TRUE(contains(msg("[shear]\nsamples_per_period = 100000\nf_in = 50.0\n"), "shear.samples_per_period"));
   EXPECT_TRUE(contains(msg("[cells]\nphi = 0.6\n"), "cells.phi"));  // more than fit the box
   EXPECT_TRUE(contains(msg("[cells]\ncount = 1\ny = 4.5\n"), "cells.y = 4.5"));
+  // A run that ends before its first row (default: 100 rows per period of 5 strain) names t_end.
+  EXPECT_TRUE(contains(msg("[shear]\nt_end = 0.05\n"), "shear.t_end = 0.05")) << msg("[shear]\nt_end = 0.05\n");
+  EXPECT_TRUE(msg("[shear]\nt_end = 0.11\n").empty());
   // A gap too narrow for any y names domain.H and its lower bound, 2 (1 + 2/a0_nodes) = 3 at 4 nodes.
   const std::string narrow = msg("[domain]\nH = 2.0\na0_nodes = 4\n[cells]\ncount = 1\n");
   EXPECT_TRUE(contains(narrow, "domain.H = 2")) << narrow;
