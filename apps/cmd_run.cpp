@@ -65,6 +65,10 @@ Command add_run_command(CLI::App& root) {
                           r.last.mu_sp, r.last.N1, r.last.N2, r.last.taylor_D, r.last.a_max, r.last.theta / M_PI,
                           r.last.T1, r.last.T_iso);
             }
+            if (r.has_wall_layer)
+              std::printf("wall layer over t >= %g (%d rows, phi_y.csv): CDPL %.4f +- %.4f a0, dy_max %.4f a0, "
+                          "phi over the gap %.5f\n",
+                          0.5 * s.t_end, r.layer_samples, r.cdpl, r.cdpl_std, r.dy_max, r.phi_gap);
             if (r.has_rheology) {
               std::printf("complex viscosity from mu_sp(t) over %d periods (paper eqs. eta_def2, app. D):\n",
                           r.rheology_periods);
@@ -72,8 +76,8 @@ Command add_run_command(CLI::App& root) {
                           r.delta_mu / M_PI, r.eta_prime, r.eta_double_prime);
             }
             for (const auto& w : r.rheology_warnings) std::printf("  warning: %s\n", w.c_str());
-            std::printf("wrote %s/{scene.toml,timeseries.csv,summary.json%s}\n", opt.out_dir.c_str(),
-                        s.vtk ? ",fields.pvd" : "");
+            std::printf("wrote %s/{scene.toml,timeseries.csv,summary.json%s%s}\n", opt.out_dir.c_str(),
+                        r.has_wall_layer ? ",phi_y.csv" : "", s.vtk ? ",fields.pvd" : "");
             return 0;
           }};
 }

@@ -49,6 +49,7 @@ class DeviceCellSystem final : public run::CellStages {
   bool has_viscosity_contrast() const override;
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override;
+  std::vector<Vec3> node_positions() const override { return nodes(); }
 
   int num_cells() const;
   int num_markers() const;

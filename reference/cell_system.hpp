@@ -42,6 +42,7 @@ class CellSystem final : public run::CellStages {
   bool has_viscosity_contrast() const override { return lambda_ != 1.0; }
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override { return indicator_updates_; }
+  std::vector<Vec3> node_positions() const override { return X_; }
 
   // The same stages on explicit host fields (tests drive a step by hand with these).
   void spread_forces(std::vector<double>& force_field);                 // SoA 3N

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/lbm/fluid_solver.hpp"
+#include "core/vec3.hpp"
 
 namespace rbc::run {
 
@@ -38,6 +39,9 @@ class CellStages {
   virtual bool has_viscosity_contrast() const = 0;
   virtual std::vector<std::string> stage_lines() const = 0;  // "name: detail"
   virtual double indicator_updates() const = 0;
+  // All cells' membrane node positions (lattice units, unwrapped; cell c's nodes at
+  // [c n, (c+1) n)), for the host-side profiles of core/cells/wall_layer.hpp. The GPU downloads.
+  virtual std::vector<Vec3> node_positions() const = 0;
 };
 
 }  // namespace rbc::run

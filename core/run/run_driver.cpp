@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,8 @@
 #include "core/analysis/lsq_harmonic.hpp"
 #include "core/analysis/rheology_analysis.hpp"
 #include "core/analytic/stokes_layer.hpp"
+#include "core/cells/cell_placement.hpp"
+#include "core/cells/wall_layer.hpp"
 #include "core/io/json_writer.hpp"
 #include "core/io/vtk_writer.hpp"
 #include "core/shear_protocol.hpp"
@@ -56,6 +59,7 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
       p.left_out.push_back({"viscosity-field", "cells.lambda = 1"});
     }
     p.run.push_back({"cell-observables", "stresslet -> mu_sp, N1, N2; equivalent ellipsoid; tensions"});
+    p.run.push_back({"wall-layer", "phi_y profile and cell-depleted layer over rows with t >= t_end/2 -> phi_y.csv"});
   }
   char b[96];
   std::snprintf(b, sizeof b, "every %.4g steps", u.sample_every);
@@ -68,6 +72,7 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
     p.left_out.push_back({"viscosity-field", "no cells"});
     p.left_out.push_back({"membrane", "no cells (cells.count = 0)"});
     p.left_out.push_back({"immersed-boundary", "no cells"});
+    p.left_out.push_back({"wall-layer", "no cells"});
   }
   if (!s.vtk) p.left_out.push_back({"vtk", "output.vtk = false"});
   return p;
@@ -171,6 +176,13 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   std::vector<std::vector<double>> u_prof(g.ny);
   std::vector<double> rho_f, u_f;
   if (cells) cells->start(solver);  // velocity at t_0 for the first observables; viscosity field
+  // phi_y and the cell-depleted layer over the second half of the run (core/cells/wall_layer.hpp).
+  std::unique_ptr<cells::WallLayer> layer;
+  const double t_layer = 0.5 * s.t_end;
+  if (cells) {
+    const membrane::TriMesh mesh = cells::reference_shape(s);
+    layer = std::make_unique<cells::WallLayer>(g, u.a0, s.Lx, s.Lz, mesh.elements, mesh.num_nodes());
+  }
   WallExchange previous{};
   const bool tty = isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
@@ -205,6 +217,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       tw_s.push_back(tw);
       mu_s.push_back(obs.mu_sp);
       r.last = obs;
+      if (layer && t >= t_layer) layer->add_sample(cells->node_positions());  // nodes of t_n
     }
     if (n + 1 >= next_sample) previous = solver.last_wall_exchange();  // half of the next row
     if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
@@ -278,6 +291,20 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     }
   }
 
+  if (layer && layer->samples() > 0) {
+    std::ofstream pf(opt.out_dir + "/phi_y.csv");
+    pf.precision(10);
+    pf << "y,phi_y,phi_y_std\n";  // y in a0 from the mid-plane; time mean and std over the window
+    const auto y = layer->y_a0(), m = layer->phi_mean(), sd = layer->phi_std();
+    for (int j = 0; j < g.ny; ++j) pf << y[j] << "," << m[j] << "," << sd[j] << "\n";
+    r.has_wall_layer = true;
+    r.layer_samples = layer->samples();
+    r.cdpl = layer->cdpl();
+    r.cdpl_std = layer->cdpl_std();
+    r.dy_max = layer->dy_max();
+    r.phi_gap = layer->volume_fraction();
+  }
+
   // Cells in oscillatory shear: mu_sp(t) against gamma_dot(t) by the DFT analysis (paper app. D).
   if (cells && s.oscillatory() && t_s.size() >= 8) {
     try {
@@ -331,6 +358,14 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     j.field("mu_sp", r.last.mu_sp).field("N1", r.last.N1).field("N2", r.last.N2).field("taylor_D", r.last.taylor_D);
     j.field("a_max", r.last.a_max).field("theta", r.last.theta).field("T1", r.last.T1).field("T_iso", r.last.T_iso);
     j.field("indicator_updates", cells->indicator_updates());
+    j.end_object();
+  }
+  if (r.has_wall_layer) {  // lengths in a0 (core/cells/wall_layer.hpp)
+    j.key("wall_layer").begin_object();
+    j.field("t_start", t_layer).field("samples", r.layer_samples).field("phi_mean", r.phi_gap);
+    j.field("cdpl", r.cdpl).field("cdpl_std", r.cdpl_std).field("cdpl_bottom", layer->cdpl_bottom());
+    j.field("cdpl_top", layer->cdpl_top()).field("dy_max", r.dy_max);
+    j.field("bins_x", layer->bins_x()).field("bins_z", layer->bins_z());
     j.end_object();
   }
   j.field("samples", static_cast<long long>(t_s.size()));

@@ -5,6 +5,7 @@
 //   timeseries.csv   t, gamma_dot, wall_stress, then the scene's observables
 //   summary.json     backend, threads, steps, wall_seconds, mlups, stages, lattice quantities
 //   fields_*.vti + fields.pvd   VTK XML fields for ParaView
+//   phi_y.csv        cells: y, phi_y, phi_y_std over t >= t_end/2 (core/cells/wall_layer.hpp)
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct RunResult {
   double mu_amplitude = 0, delta_mu = 0, eta_prime = 0, eta_double_prime = 0;
   int rheology_periods = 0;
   std::vector<std::string> rheology_warnings;
+  // Cells: phi_y and the cell-depleted layer over t >= t_end/2 (core/cells/wall_layer.hpp), in a0.
+  bool has_wall_layer = false;
+  int layer_samples = 0;
+  double cdpl = 0, cdpl_std = 0, dy_max = 0, phi_gap = 0;
 };
 
 // cells: the cell stages when the scene has cells (nullptr: cell-free).

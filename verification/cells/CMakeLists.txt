@@ -4,6 +4,7 @@ rbc_add_test(test_cells SOURCES
   test_cells_stresslet.cpp
   test_cells_shape.cpp
   test_cells_indicator.cpp
-  test_cells_threads.cpp)
+  test_cells_threads.cpp
+  test_wall_layer.cpp)
 # Placement of N cells on a regular lattice (issue 7, item 3). Quick.
 rbc_add_test(test_cell_placement SOURCES test_cell_placement.cpp)

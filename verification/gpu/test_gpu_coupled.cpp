@@ -1,7 +1,7 @@
 // Whole coupled runs on both backends (issue 7, item 2): the single-capsule Taylor-deformation
 // scene and a single-RBC SAOS scene (viscosity contrast, bending, oscillating walls) through the
 // run contract, at least 2,000 steps each, with each of the three GPU spreadings (gpu.spreading:
-// all add in fixed point). Verification build: timeseries.csv identical byte for byte to the
+// all add in fixed point). Verification build: timeseries.csv and phi_y.csv identical byte for byte to the
 // reference's. Fast build: the largest relative difference of taylor_D and mu_sp is printed and
 // bounded, and the three spreadings give one timeseries.csv byte for byte.
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
 }
 
 struct Run {
-  std::string csv;
+  std::string csv, phi;  // timeseries.csv, phi_y.csv
   long long steps;
 };
 
@@ -81,10 +81,13 @@ Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const 
   }
   run::initialise_at_rest(*solver);
   const run::RunResult r = run::run_scene(s, u, *solver, {dir, omp_get_max_threads(), false}, cells.get());
-  std::ifstream in(dir + "/timeseries.csv");
-  std::stringstream b;
-  b << in.rdbuf();
-  return {b.str(), r.steps};
+  auto slurp = [&](const char* f) {
+    std::ifstream in(dir + "/" + f);
+    std::stringstream b;
+    b << in.rdbuf();
+    return b.str();
+  };
+  return {slurp("timeseries.csv"), slurp("phi_y.csv"), r.steps};
 }
 
 std::vector<std::vector<double>> parse(const std::string& csv) {
@@ -130,6 +133,9 @@ void compare_runs(const char* text, const std::string& name, const std::vector<s
     ASSERT_EQ(ref.steps, dev.steps) << name;
     if (kExact) {
       EXPECT_EQ(dev.csv, ref.csv) << name << ", " << spreading << ": GPU and reference time series differ";
+      // phi_y.csv: the host profile of core/cells/wall_layer.hpp over identical node positions.
+      EXPECT_FALSE(ref.phi.empty()) << name;
+      EXPECT_EQ(dev.phi, ref.phi) << name << ", " << spreading << ": GPU and reference phi_y.csv differ";
       std::printf("[coupled, verification build] %s, %s spreading: %lld steps, timeseries.csv identical: %s\n",
                   name.c_str(), spreading.c_str(), ref.steps, dev.csv == ref.csv ? "yes" : "NO");
       continue;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,10 @@ TEST(Cli, RunWritesTheRunDirectory) {
   for (const char* k : {"\"backend\":\"reference\"", "\"threads\":1", "\"steps\":", "\"wall_seconds\":", "\"mlups\":",
                         "\"stages\":[", "\"gamma_dot0\":", "\"Ma_wall\":", "\"steps_per_period\":"})
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
+  // No cells: no phi_y profile, and the stage is listed as left out.
+  EXPECT_FALSE(fs::exists(dir / "phi_y.csv"));
+  EXPECT_EQ(js.find("\"wall_layer\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"wall-layer\"", js.find("\"stages_left_out\"")), std::string::npos) << js;
   // The resolved scene reproduces the run.
   EXPECT_EQ(run("info " + (dir / "scene.toml").string(), &out), 0) << out;
   fs::remove_all(dir);
@@ -88,8 +93,29 @@ TEST(Cli, CellRunWritesTheObservableColumns) {
   const std::string ts = slurp(dir / "timeseries.csv");
   EXPECT_EQ(ts.substr(0, ts.find('\n')), "t,gamma_dot,wall_stress,mu_sp,N1,N2,taylor_D,a_max,theta,T1,T_iso");
   const std::string js = slurp(dir / "summary.json");
-  for (const char* k : {"\"membrane\"", "\"immersed-boundary\"", "\"viscosity-field\"", "\"bending\""})
+  for (const char* k : {"\"membrane\"", "\"immersed-boundary\"", "\"viscosity-field\"", "\"bending\"",
+                        "\"wall-layer\"", "\"wall_layer\":{", "\"cdpl\":", "\"dy_max\":", "\"phi_mean\":"})
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
+  // phi_y.csv (core/cells/wall_layer.hpp): a header, then one row per lattice row (ny = 16 in the
+  // default scene, H = 4 a0 at 4 nodes), y from -H/2 + 1/8 to H/2 - 1/8 a0, phi_y in [0, 1].
+  std::ifstream pf(dir / "phi_y.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(pf, line));
+  EXPECT_EQ(line, "y,phi_y,phi_y_std");
+  int rows = 0;
+  double y_first = 0, y_last = 0, phi_max = 0;
+  while (std::getline(pf, line)) {
+    const double y = std::stod(line), phi = std::stod(line.substr(line.find(',') + 1));
+    if (rows++ == 0) y_first = y;
+    y_last = y;
+    EXPECT_GE(phi, 0.0) << line;
+    EXPECT_LE(phi, 1.0) << line;
+    phi_max = std::max(phi_max, phi);
+  }
+  EXPECT_EQ(rows, 16);
+  EXPECT_DOUBLE_EQ(y_first, -1.875);
+  EXPECT_DOUBLE_EQ(y_last, 1.875);
+  EXPECT_GT(phi_max, 0.0);  // the cell is there
   fs::remove_all(dir);
 }
 
