@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Plots of one run directory: time series (wall stress and shear rate) and, for oscillatory
-runs, the Lissajous-Bowditch curve of the last periods. Writes RUN_DIR/timeseries.png and
-RUN_DIR/lissajous.png.   usage: /usr/bin/python3 scripts/plot_run.py RUN_DIR
+runs, the Lissajous-Bowditch curve of the last periods; with cells, the phi_y profile and the
+cell-depleted layer. Writes RUN_DIR/timeseries.png, lissajous.png, profile.png, phi_y.png
+(those that apply).   usage: /usr/bin/python3 scripts/plot_run.py RUN_DIR
 """
 import csv
 import json
@@ -79,6 +80,32 @@ def main(run_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "profile.png"), dpi=120)
         written.append("profile.png")
+    qp = os.path.join(run_dir, "phi_y.csv")
+    if os.path.exists(qp):
+        with open(qp) as f:
+            qrow = list(csv.DictReader(f))
+        y = [float(r["y"]) for r in qrow]
+        phi = [float(r["phi_y"]) for r in qrow]
+        sd = [float(r["phi_y_std"]) for r in qrow]
+        wl = summary.get("wall_layer", {})
+        fig, ax = plt.subplots(figsize=(4.5, 4))
+        ax.fill_betweenx(y, [p - s for p, s in zip(phi, sd)], [p + s for p, s in zip(phi, sd)], color="C0",
+                         alpha=0.25, lw=0, label="$\\pm$ std over time")
+        ax.plot(phi, y, "o-", ms=3, lw=1, label=r"$\phi_y$ (time mean)")
+        if "phi_mean" in wl:
+            ax.axvline(wl["phi_mean"], color="k", ls="--", lw=1, label=r"$\phi$ over the gap = %.3f" % wl["phi_mean"])
+        if "cdpl" in wl:
+            h = max(abs(v) for v in y) + 0.5 * (y[1] - y[0])
+            for sgn in (-1, 1):
+                ax.axhline(sgn * (h - wl["cdpl"]), color="C3", ls=":", lw=1)
+            ax.plot([], [], color="C3", ls=":", lw=1, label="CDPL edge (%.3f $a_0$)" % wl["cdpl"])
+        ax.set_xlabel(r"$\phi_y$")
+        ax.set_ylabel(r"$y/a_0$")
+        ax.set_title("t >= %g, %d rows" % (wl.get("t_start", 0), wl.get("samples", 0)), fontsize=9)
+        ax.legend(fontsize=7, loc="upper right")
+        fig.tight_layout()
+        fig.savefig(os.path.join(run_dir, "phi_y.png"), dpi=120)
+        written.append("phi_y.png")
     print("plot_run: wrote " + ", ".join(os.path.join(run_dir, w) for w in written))
     return 0
 

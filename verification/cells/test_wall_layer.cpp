@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/cells/cross_section.hpp"
@@ -115,6 +116,8 @@ TEST(WallLayer, MidpointSumIsTheVolume) {
     double s = 0;
     for (double p : phi) s += p * g.nx * g.nz;
     EXPECT_NEAR(s / V, 1.0, 2.0 / (4 * R * R)) << c.y;
+    std::printf("midpoint sum of phi_y, R = %g, centre y = %g: sum/V - 1 = %.3e (bound %.3e)\n", R, c.y, s / V - 1,
+                2.0 / (4 * R * R));
   }
 }
 
