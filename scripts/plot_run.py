@@ -102,7 +102,7 @@ def main(run_dir):
         ax.set_xlabel(r"$\phi_y$")
         ax.set_ylabel(r"$y/a_0$")
         ax.set_title("t >= %g, %d rows" % (wl.get("t_start", 0), wl.get("samples", 0)), fontsize=9)
-        ax.legend(fontsize=7, loc="upper right")
+        ax.legend(fontsize=7, loc="best", framealpha=0.9)
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "phi_y.png"), dpi=120)
         written.append("phi_y.png")
