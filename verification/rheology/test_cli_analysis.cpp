@@ -331,3 +331,33 @@ TEST(CliMesh, UnknownShapeExitsTwo) {
   EXPECT_TRUE(m.out.empty()) << m.out;
   fs::remove_all(d);
 }
+
+// scripts/frequency_sweep.py: one run per f_in (t_end = periods / f_in) and `rbcrheo analyze` over
+// them. Two short runs of the default scene (3 periods at f_in = 2 and 5: strain 1.5 and 0.6)
+// give sweep.csv with one row per frequency; a bad key exits 2 before any run is written.
+TEST(FrequencySweepScript, RunsEachFrequencyAndAnalysesTheSweep) {
+  const fs::path d = scratch();
+  const std::string script = std::string("/usr/bin/python3 ") + RBC_SOURCE_DIR + "/scripts/frequency_sweep.py default ";
+  const std::string exe = std::string(" --exe ") + RBCRHEO_EXE;
+  const fs::path out = d / "sweep";
+  const std::string cmd = script + out.string() + " --f-in 2 5 --periods 3 --set output.vtk=false" + exe +
+                          " > '" + (d / "log.txt").string() + "' 2>&1";
+  int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp(d / "log.txt");
+  EXPECT_TRUE(fs::exists(out / "f_2" / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "f_5" / "summary.json"));
+  EXPECT_NE(slurp(out / "f_5" / "scene.toml").find("t_end = 0.6"), std::string::npos) << slurp(out / "f_5" / "scene.toml");
+  std::ifstream sw(out / "sweep.csv");
+  std::string line;
+  int rows = 0;
+  ASSERT_TRUE(std::getline(sw, line)) << "no sweep.csv";
+  EXPECT_NE(line.find(",f_in,"), std::string::npos) << line;
+  EXPECT_NE(line.find(",eta_double_prime,"), std::string::npos) << line;
+  while (std::getline(sw, line)) rows += !line.empty();
+  EXPECT_EQ(rows, 2);
+  const fs::path bad = d / "bad";
+  st = std::system((script + bad.string() + " --f-in 2 --set cells.Ca0=-1" + exe + " > /dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 2);
+  EXPECT_FALSE(fs::exists(bad));
+  fs::remove_all(d);
+}
