@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 #ifdef RBC_HAS_ANALYZE_COMMAND
   commands.push_back(rbc::app::add_analyze_command(root));
 #endif
+  commands.push_back(rbc::app::add_compare_command(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

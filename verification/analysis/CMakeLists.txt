@@ -7,4 +7,5 @@ rbc_add_test(test_analysis SOURCES
   test_periods_table.cpp
   test_pipeline.cpp
   test_power_law.cpp
-  test_csv_json.cpp)
+  test_csv_json.cpp
+  test_table_comparison.cpp)

@@ -361,3 +361,30 @@ TEST(FrequencySweepScript, RunsEachFrequencyAndAnalysesTheSweep) {
   EXPECT_FALSE(fs::exists(bad));
   fs::remove_all(d);
 }
+
+// `rbcrheo compare A B`: runs of the default scene on 1 and 2 threads are identical (exit 0); a
+// run at another Ca0 differs (exit 1), and passes a loose --tolerance (exit 0); bad input exits 2.
+TEST(CliCompare, IdenticalDifferentAndBadInput) {
+  const fs::path d = scratch();
+  const std::string run = "run default --set shear.t_end=1 --set output.vtk=false --quiet ";
+  ASSERT_EQ(rbcrheo(run + "--threads 1 --out " + (d / "one").string(), d).rc, 0);
+  ASSERT_EQ(rbcrheo(run + "--threads 2 --out " + (d / "two").string(), d).rc, 0);
+  ASSERT_EQ(rbcrheo(run + "--set cells.Ca0=0.06 --out " + (d / "ca").string(), d).rc, 0);
+  Cmd c = rbcrheo("compare " + (d / "one").string() + " " + (d / "two").string(), d);
+  EXPECT_EQ(c.rc, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("timeseries.csv"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("phi_y.csv"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("identical"), std::string::npos) << c.out;
+  c = rbcrheo("compare " + (d / "ca").string() + " " + (d / "one").string() + " --json", d);
+  EXPECT_EQ(c.rc, 1) << c.out << c.err;
+  EXPECT_NE(c.out.find("\"within_tolerance\":false"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("\"name\":\"mu_sp\""), std::string::npos) << c.out;
+  // A 20% change of Ca0 moves every column by well under 100% of its scale.
+  EXPECT_EQ(rbcrheo("compare " + (d / "ca").string() + " " + (d / "one").string() + " --tolerance 1", d).rc, 0);
+  c = rbcrheo("compare " + (d / "one").string() + " " + (d / "nowhere").string(), d);
+  EXPECT_EQ(c.rc, 2);
+  EXPECT_NE(c.err.find("nowhere"), std::string::npos) << c.err;
+  EXPECT_EQ(rbcrheo("compare " + (d / "one").string() + " " + (d / "two" / "timeseries.csv").string(), d).rc, 2);
+  EXPECT_EQ(rbcrheo("compare " + (d / "one").string() + " " + (d / "two").string() + " --tolerance -1", d).rc, 2);
+  fs::remove_all(d);
+}
