@@ -2,6 +2,7 @@
 // Validates everything before the run directory is created (bad input: exit 2, nothing written).
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -50,6 +51,10 @@ Command add_run_command(CLI::App& root) {
             const auto r = run::run_scene(s, u, *solver, opt, cells.get());
             std::printf("run: %lld steps in %.2f s, %.2f MLUPS (%s, %d threads)\n", r.steps, r.wall_seconds, r.mlups,
                         solver->backend().c_str(), threads);
+            std::printf("time per step [ms]:");
+            for (const auto& [name, sec] : r.phase_seconds)
+              std::printf(" %s %.3f", name.c_str(), 1e3 * sec / std::max<long long>(r.steps, 1));
+            std::printf("  (host clock, summary.json phase_seconds)\n");
             if (r.has_fit) {
               std::printf("wall stress over the last %d periods (cell-free SAOS; Stokes layer, paper app. B):\n",
                           r.fit_periods);

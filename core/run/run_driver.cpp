@@ -1,5 +1,7 @@
 #include "core/run/run_driver.hpp"
 
+#include "core/run/phase_clock.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -190,14 +192,19 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   RunResult r;
   // Rows are at integer times t_n (n >= 1): the cells' state is that of t_n, before step n; the
   // wall stress is the mean of the exchanges of steps n-1 and n (at t_n -+ 1/2): second order.
+  PhaseClock clock;
   for (long long n = 0; n < u.total_steps; ++n) {
+    clock.lap(PhaseClock::kOutput);  // the previous step's bookkeeping, VTK and progress
     const bool sample = n >= 1 && n >= next_sample;
     CellObservables obs{};
     if (cells) {  // immersed boundary: membrane forces of t_n onto the lattice (Guo forcing)
       cells->spread_forces(solver);
+      clock.lap(PhaseClock::kForces);
       if (sample) obs = cells->observe(solver, shear.walls(static_cast<double>(n)));
+      clock.lap(PhaseClock::kObservables);
     }
     solver.step(shear.walls(n + 0.5));  // walls and momentum exchange act at mid-step
+    clock.lap(PhaseClock::kFluid);
     if (sample) {
       next_sample += u.sample_every;
       const double tw = 0.5 * (wall_stress_ratio(previous, g, u.mu0, u.gamma_dot0) +
@@ -220,6 +227,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       if (layer && t >= t_layer) layer->add_sample(cells->node_positions());  // nodes of t_n
     }
     if (n + 1 >= next_sample) previous = solver.last_wall_exchange();  // half of the next row
+    clock.lap(PhaseClock::kOutput);
     if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
       try {
         cells->advect(solver, shear.walls(n + 1.0));
@@ -227,7 +235,9 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
         ts.flush();
         throw std::runtime_error(instability_message(e.what(), (n + 1) * u.gamma_dot0, n + 1));
       }
+      clock.lap(PhaseClock::kNodeUpdate);
       cells->update_viscosity(solver);
+      clock.lap(PhaseClock::kViscosity);
     }
     const double t_int = (n + 1) * u.gamma_dot0;  // fields are at integer time n + 1
     if (sample && profile && window_periods > 0 && t_int >= t_window) {
@@ -256,6 +266,10 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     }
   }
   ts.flush();
+  clock.lap(PhaseClock::kOutput);
+  for (int p = 0; p < PhaseClock::kCount; ++p)  // cell-free: only the fluid and the output ran
+    if (cells || p == PhaseClock::kFluid || p == PhaseClock::kOutput)
+      r.phase_seconds.emplace_back(PhaseClock::kNames[p], clock.seconds(p));
   r.steps = u.total_steps;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = r.steps * lups_per_step / std::max(r.wall_seconds, 1e-12) * 1e-6;
@@ -327,6 +341,9 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   j.begin_object();
   j.field("scene", s.name).field("backend", solver.backend()).field("threads", opt.threads);
   j.field("steps", r.steps).field("wall_seconds", r.wall_seconds).field("mlups", r.mlups);
+  j.key("phase_seconds").begin_object();  // the time loop by phase (core/run/phase_clock.hpp)
+  for (const auto& [name, sec] : r.phase_seconds) j.field(name, sec);
+  j.end_object();
   j.key("stages").begin_array();
   for (const auto& st : plan.run) j.value(st.name);
   j.end_array();

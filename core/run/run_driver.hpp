@@ -7,6 +7,7 @@
 //   fields_*.vti + fields.pvd   VTK XML fields for ParaView
 //   phi_y.csv        cells: y, phi_y, phi_y_std over t >= t_end/2 (core/cells/wall_layer.hpp)
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/lbm/fluid_solver.hpp"
@@ -40,6 +41,8 @@ struct RunResult {
   double amplitude = 0, delta = 0;               // measured |tau_w|/(mu0 gamma_dot0), phase vs gamma_dot
   double amplitude_theory = 0, delta_theory = 0;  // analytic Stokes layer (core/analytic)
   CellObservables last{};                          // cell observables of the last row
+  // Wall-clock seconds of the time loop by phase (core/run/phase_clock.hpp), in its order.
+  std::vector<std::pair<std::string, double>> phase_seconds;
   // Cells in oscillatory shear: mu_sp analysed with core/analysis (paper app. D)
   bool has_rheology = false;
   double mu_amplitude = 0, delta_mu = 0, eta_prime = 0, eta_double_prime = 0;

@@ -74,6 +74,17 @@ TEST(Cli, RunWritesTheRunDirectory) {
   for (const char* k : {"\"backend\":\"reference\"", "\"threads\":1", "\"steps\":", "\"wall_seconds\":", "\"mlups\":",
                         "\"stages\":[", "\"gamma_dot0\":", "\"Ma_wall\":", "\"steps_per_period\":"})
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
+  // phase_seconds (core/run/phase_clock.hpp): the loop's phases add up to the run's wall time
+  // (both are taken around the same loop; 10% slack for the clock reads outside the laps).
+  auto number_after = [&](const std::string& key) {
+    const auto at = js.find("\"" + key + "\":");
+    return at == std::string::npos ? -1.0 : std::strtod(js.c_str() + at + key.size() + 3, nullptr);
+  };
+  EXPECT_NE(js.find("\"phase_seconds\":{\"fluid\":"), std::string::npos) << js;
+  EXPECT_EQ(js.find("\"node_update\""), std::string::npos) << js;  // cell-free: no cell phases
+  const double wall = number_after("wall_seconds"), phases = number_after("fluid") + number_after("output");
+  EXPECT_GT(phases, 0.9 * wall) << js;
+  EXPECT_LE(phases, wall * (1 + 1e-9) + 1e-6) << js;
   // No cells: no phi_y profile, and the stage is listed as left out.
   EXPECT_FALSE(fs::exists(dir / "phi_y.csv"));
   EXPECT_EQ(js.find("\"wall_layer\""), std::string::npos) << js;
@@ -94,7 +105,8 @@ TEST(Cli, CellRunWritesTheObservableColumns) {
   EXPECT_EQ(ts.substr(0, ts.find('\n')), "t,gamma_dot,wall_stress,mu_sp,N1,N2,taylor_D,a_max,theta,T1,T_iso");
   const std::string js = slurp(dir / "summary.json");
   for (const char* k : {"\"membrane\"", "\"immersed-boundary\"", "\"viscosity-field\"", "\"bending\"",
-                        "\"wall-layer\"", "\"wall_layer\":{", "\"cdpl\":", "\"dy_max\":", "\"phi_mean\":"})
+                        "\"wall-layer\"", "\"wall_layer\":{", "\"cdpl\":", "\"dy_max\":", "\"phi_mean\":",
+                        "\"membrane_and_spreading\":", "\"node_update\":", "\"viscosity_field\":"})
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
   // phi_y.csv (core/cells/wall_layer.hpp): a header, then one row per lattice row (ny = 16 in the
   // default scene, H = 4 a0 at 4 nodes), y from -H/2 + 1/8 to H/2 - 1/8 a0, phi_y in [0, 1].
