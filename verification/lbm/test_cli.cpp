@@ -151,3 +151,37 @@ TEST(Cli, DivergingRunStopsWithAnInstabilityMessage) {
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
   fs::remove_all(dir);
 }
+
+// Every field summary.json writes is listed in docs/run-directory.md (as `name`): an oscillatory
+// run with a cell (rheology, wall_layer, last_cell_observables, phase_seconds) and a cell-free
+// one (wall_stress_fit), each over 6 periods at f_in = 2.
+TEST(Cli, SummaryFieldsAreDocumented) {
+  const std::string doc = slurp(fs::path(RBC_SOURCE_DIR) / "docs" / "run-directory.md");
+  ASSERT_FALSE(doc.empty());
+  for (const char* cells : {"1", "0"}) {
+    const fs::path dir = fs::temp_directory_path() / (std::string("rbcrheo_cli_fields_") + cells);
+    fs::remove_all(dir);
+    std::string out;
+    ASSERT_EQ(run(std::string("run default --set shear.f_in=2 --set shear.t_end=3 --set output.vtk=false --quiet ") +
+                      "--set cells.count=" + cells + " --out " + dir.string(),
+                  &out),
+              0)
+        << out;
+    const std::string js = slurp(dir / "summary.json");
+    EXPECT_NE(js.find(std::string(cells) == "1" ? "\"rheology\":{" : "\"wall_stress_fit\":{"), std::string::npos)
+        << js;
+    int keys = 0;
+    for (std::size_t at = js.find('"'); at != std::string::npos; at = js.find('"', at + 1)) {
+      const std::size_t end = js.find('"', at + 1);
+      if (end == std::string::npos) break;
+      if (js.compare(end + 1, 1, ":") == 0) {  // a key, not a string value
+        const std::string key = js.substr(at + 1, end - at - 1);
+        EXPECT_NE(doc.find("`" + key + "`"), std::string::npos) << "summary.json field " << key << " undocumented";
+        ++keys;
+      }
+      at = end;
+    }
+    EXPECT_GT(keys, 30);
+    fs::remove_all(dir);
+  }
+}
