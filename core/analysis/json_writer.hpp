@@ -40,6 +40,7 @@ class JsonWriter {
   }
   JsonWriter& value(int v) { separate(); os_ << v; return *this; }
   JsonWriter& value(long v) { separate(); os_ << v; return *this; }
+  JsonWriter& value(long long v) { separate(); os_ << v; return *this; }
   JsonWriter& value(unsigned long v) { separate(); os_ << v; return *this; }
   JsonWriter& value(unsigned long long v) { separate(); os_ << v; return *this; }
   JsonWriter& value(unsigned v) { separate(); os_ << v; return *this; }
@@ -50,6 +51,11 @@ class JsonWriter {
 
   template <class T>
   JsonWriter& field(const std::string& k, const T& v) { key(k); return value(v); }
+  JsonWriter& field(const std::string& k, const std::vector<std::string>& v) {
+    key(k).begin_array();
+    for (const auto& s : v) value(s);
+    return end_array();
+  }
 
   static std::string escape(const std::string& s) {
     std::string o;
