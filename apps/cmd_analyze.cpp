@@ -256,13 +256,18 @@ Command add_analyze_command(CLI::App& root) {
   app->add_option("--time", o->time, "time column (strain units gamma_dot0 t)")->capture_default_str();
   app->add_option("--input", o->input, "input (shear-rate) column")->capture_default_str();
   app->add_option("--output", o->output, "output (stress) column; default mu_sp if present, else wall_stress");
-  app->add_option("--f-in", o->f_in, "input frequency f_in = f/gamma_dot0 (default: scene.toml, else estimated)");
+  auto* f_in_opt =
+      app->add_option("--f-in", o->f_in, "input frequency f_in = f/gamma_dot0 (default: scene.toml, else estimated)");
   app->add_option("--tolerance", o->tolerance, "transient ends when each period's amplitude is within this "
                                                "relative tolerance of the steady value")
       ->capture_default_str();
-  app->add_option("--periods", o->periods, "use the last N whole periods (default: all after the transient)");
+  // Unsigned options get a range check: it refuses 0 and "-1" (which would otherwise wrap around).
+  app->add_option("--periods", o->periods, "use the last N whole periods (default: all after the transient)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   app->add_option("--start", o->start, "window start time (skips transient detection)");
-  app->add_option("--sub-windows", o->sub_windows, "sub-windows for the uncertainties")->capture_default_str();
+  app->add_option("--sub-windows", o->sub_windows, "sub-windows for the uncertainties")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{2}, std::size_t{1000}));
   app->add_option("--fit-fmax", o->fit_fmax, "sweep: largest f_in in the power-law fit of eta''")->capture_default_str();
   app->add_option("--fit-fmin", o->fit_fmin, "sweep: smallest f_in in the power-law fit")->capture_default_str();
   app->add_option("--out-dir", o->out_dir, "write analysis.csv, Lissajous data, sweep.csv and plots here "
@@ -270,9 +275,11 @@ Command add_analyze_command(CLI::App& root) {
   app->add_flag("--no-plots", o->no_plots, "do not run scripts/plot_analysis.py");
   app->add_option("--python", o->python, "python with matplotlib for the plots")->capture_default_str();
   app->add_option("--plot-script", o->plot_script, "path of plot_analysis.py (default: found next to the build)");
-  return {app, [o]() {
+  return {app, [o, f_in_opt]() {
+            // An explicit --f-in is checked: 0 would otherwise read as "not given" (the default).
+            if (f_in_opt->count() && !(o->f_in > 0 && std::isfinite(o->f_in)))
+              throw InputError("--f-in " + an::format_number(o->f_in) + ": allowed > 0 (f / gamma_dot0)");
             if (!(o->tolerance > 0)) throw InputError("--tolerance must be > 0, got " + std::to_string(o->tolerance));
-            if (o->sub_windows < 2) throw InputError("--sub-windows must be >= 2");
             std::vector<Job> jobs;
             for (const auto& p : o->inputs) jobs.push_back(load(p, *o));
             for (auto& j : jobs) {

@@ -388,3 +388,21 @@ TEST(CliCompare, IdenticalDifferentAndBadInput) {
   EXPECT_EQ(rbcrheo("compare " + (d / "one").string() + " " + (d / "two").string() + " --tolerance -1", d).rc, 2);
   fs::remove_all(d);
 }
+
+// Option values out of range exit 2 and name the option: --f-in <= 0 (which would otherwise read
+// as "not given" and be estimated), and --periods / --sub-windows of 0 or -1 (which would wrap
+// around as unsigned numbers).
+TEST(CliAnalysis, OptionValuesOutOfRangeExitTwo) {
+  const fs::path d = scratch();
+  const std::string csv = std::string(RBC_SOURCE_DIR) + "/data/examples/maxwell_synthetic.csv";
+  const std::string args = "analyze '" + csv + "' --time t --input gamma_dot --output mu_sp --json ";
+  for (const std::string bad : {"--f-in -1", "--f-in 0", "--periods 0", "--periods -1", "--sub-windows 1",
+                                "--sub-windows -1"}) {
+    const Cmd c = rbcrheo(args + bad, d);
+    EXPECT_EQ(c.rc, 2) << bad << ": " << c.out << c.err;
+    EXPECT_NE(c.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << c.err;
+    EXPECT_TRUE(c.out.empty()) << bad << ": " << c.out;
+  }
+  EXPECT_EQ(rbcrheo(args + "--f-in 0.1 --periods 5", d).rc, 0);
+  fs::remove_all(d);
+}
