@@ -95,8 +95,13 @@ toml::table parse_override_value(const std::string& value) {
 void apply_override(toml::table& root, const std::string& ov) {
   const auto eq = ov.find('=');
   const auto dot = ov.find('.');
+  if (eq != std::string::npos && ov.compare(0, eq, "name") == 0) {  // the one top-level key
+    toml::table parsed = parse_override_value(ov.substr(eq + 1));
+    root.insert_or_assign("name", *parsed.get("v"));
+    return;
+  }
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw InputError("--set " + ov + ": expected section.key=value, e.g. --set shear.f_in=0.5");
+    throw InputError("--set " + ov + ": expected section.key=value (or name=...), e.g. --set shear.f_in=0.5");
   const std::string section = ov.substr(0, dot), key = ov.substr(dot + 1, eq - dot - 1);
   const std::string value = ov.substr(eq + 1);
   if (!find_key(section, key))

@@ -71,6 +71,10 @@ TEST(Scene, OverridesApplyAndAreChecked) {
   EXPECT_EQ(s.mode, "steady");
   EXPECT_TRUE(contains(error_of("", {"shear.fin=0.5"}), "did you mean shear.f_in"));
   EXPECT_TRUE(contains(error_of("", {"f_in=0.5"}), "section.key=value"));
+  // The top-level name (docs/scenes.md): a bare word or a quoted string; a number is refused.
+  EXPECT_EQ(scene::load_scene_text("", "t.toml", {"name=sweep_f0.5"}).name, "sweep_f0.5");
+  EXPECT_EQ(scene::load_scene_text("", "t.toml", {"name=\"my run\""}).name, "my run");
+  EXPECT_TRUE(contains(error_of("", {"name=3"}), "name = 3"));
 }
 
 TEST(Scene, ResolvedSceneRoundTrips) {
