@@ -1,9 +1,12 @@
 // `rbcrheo info SCENE [--set k=v ...]`: the derived lattice quantities and stability numbers.
-// `rbcrheo info --keys` prints every scene key (the body of docs/scenes.md).
+// `rbcrheo info --keys` prints every scene key (the body of docs/scenes.md); `--json` one object.
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "core/analysis/json_writer.hpp"
+#include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
+#include "core/io/lattice_json.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/scene_schema.hpp"
@@ -11,17 +14,49 @@
 
 namespace rbc::app {
 
+namespace {
+
+// `rbcrheo info --json`: the scene's name, the lattice object of summary.json, the run length,
+// the stability numbers, the cells, the GPU memory estimate, the stages and the warnings.
+void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::StagePlan& plan) {
+  analysis::JsonWriter j(std::cout, /*pretty=*/false);
+  j.begin_object();
+  j.field("scene", s.name);
+  io::write_lattice_json(j, u);
+  j.field("total_steps", static_cast<long long>(u.total_steps));
+  if (s.has_cells()) {
+    const membrane::TriMesh ref = cells::reference_shape(s);
+    const double V = cells::reference_volume(ref);
+    const int N = (s.count > 1 || s.phi > 0) ? cells::requested_cells(s, u, V) : 1;
+    j.field("cells", N).field("nodes_per_cell", ref.num_nodes());
+    j.field("volume_fraction", N * V * u.a0 * u.a0 * u.a0 / static_cast<double>(u.grid.nodes()));
+    j.field("membrane_stability_number", u.membrane_stability_number);
+  } else {
+    j.field("cells", 0);
+  }
+  j.field("gpu_memory_gb", gpu_memory_estimate(s, u) * 1e-9);
+  std::vector<std::string> run, out;
+  for (const auto& st : plan.run) run.push_back(st.name);
+  for (const auto& st : plan.left_out) out.push_back(st.name);
+  j.field("stages", run).field("stages_left_out", out).field("warnings", u.warnings);
+  j.end_object();
+  std::cout << "\n";
+}
+
+}  // namespace
+
 Command add_info_command(CLI::App& root) {
   auto* app = root.add_subcommand("info", "print the lattice quantities and stability numbers of a scene");
   struct Opts {
     std::string scene;
     std::vector<std::string> sets;
-    bool keys = false;
+    bool keys = false, json = false;
   };
   auto o = std::make_shared<Opts>();
   app->add_option("scene", o->scene, "scene TOML file, or 'default' for the built-in scene");
   app->add_option("--set", o->sets, "override a scene key: section.key=value (repeatable)");
   app->add_flag("--keys", o->keys, "list every scene key with unit, default and range (markdown)");
+  app->add_flag("--json", o->json, "print one JSON object (lattice quantities, stability numbers, stages)");
   return {app, [o]() {
             if (o->keys) {
               std::cout << scene::schema_markdown();
@@ -30,8 +65,12 @@ Command add_info_command(CLI::App& root) {
             if (o->scene.empty()) throw InputError("info: missing SCENE (a TOML file, or 'default')");
             const auto s = scene::load_scene(o->scene, o->sets);
             const auto u = derive_units(s);
-            std::cout << describe_units(s, u);
             const auto plan = run::assemble_stages(s, u);
+            if (o->json) {
+              print_info_json(s, u, plan);
+              return 0;
+            }
+            std::cout << describe_units(s, u);
             std::cout << "  stages:";
             for (const auto& st : plan.run) std::cout << " " << st.name;
             std::cout << "\n  left out:";

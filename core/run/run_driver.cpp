@@ -22,6 +22,7 @@
 #include "core/cells/cell_placement.hpp"
 #include "core/cells/wall_layer.hpp"
 #include "core/io/json_writer.hpp"
+#include "core/io/lattice_json.hpp"
 #include "core/io/vtk_writer.hpp"
 #include "core/shear_protocol.hpp"
 
@@ -350,13 +351,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   j.key("stages_left_out").begin_array();
   for (const auto& st : plan.left_out) j.value(st.name);
   j.end_array();
-  j.key("lattice").begin_object();
-  j.field("nx", g.nx).field("ny", g.ny).field("nz", g.nz).field("nodes", static_cast<long long>(g.nodes()));
-  j.field("a0_nodes", u.a0).field("tau0", u.tau0).field("tau1", u.tau1).field("nu0", u.nu0);
-  j.field("gamma_dot0", u.gamma_dot0).field("U_wall", u.U_wall).field("Ma_wall", u.Ma_wall);
-  j.field("f", u.f).field("steps_per_period", u.steps_per_period).field("steps_per_strain", u.steps_per_strain);
-  j.field("sample_every_steps", u.sample_every).field("stokes_layer_a0", u.stokes_layer_a0);
-  j.end_object();
+  io::write_lattice_json(j, u);
   if (r.has_fit) {
     j.key("wall_stress_fit").begin_object();
     j.field("periods", r.fit_periods).field("amplitude", r.amplitude).field("delta", r.delta);

@@ -185,3 +185,18 @@ TEST(Cli, SummaryFieldsAreDocumented) {
     fs::remove_all(dir);
   }
 }
+
+// `rbcrheo info --json`: one object with the lattice block of summary.json, the cells (3 RBCs at
+// phi = 0.1 in the default box), the stages; a bad scene still exits 2 with the message on stderr.
+TEST(Cli, InfoJson) {
+  std::string out;
+  ASSERT_EQ(run("info default --set cells.count=0 --set cells.phi=0.1 --json", &out), 0) << out;
+  for (const char* k : {"{\"scene\":\"default-rbc-saos\"", "\"lattice\":{\"nx\":12,\"ny\":16,\"nz\":12",
+                        "\"steps_per_strain\":480", "\"total_steps\":", "\"cells\":3", "\"volume_fraction\":",
+                        "\"membrane_stability_number\":", "\"gpu_memory_gb\":", "\"stages\":[\"collide-stream\"",
+                        "\"wall-layer\"", "\"warnings\":[]"})
+    EXPECT_NE(out.find(k), std::string::npos) << k << " in " << out;
+  EXPECT_EQ(run("info default --set shear.f_in=-1 --json", &out), 2);
+  EXPECT_NE(out.find("shear.f_in = -1"), std::string::npos) << out;
+  EXPECT_EQ(out.find("{\"scene\""), std::string::npos) << out;
+}
