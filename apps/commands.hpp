@@ -13,6 +13,7 @@ struct Command {
 };
 
 Command add_run_command(CLI::App& root);      // cmd_run.cpp      (issue 2)
+Command add_resume_command(CLI::App& root);   // cmd_run.cpp      (checkpoints)
 Command add_info_command(CLI::App& root);     // cmd_info.cpp     (issue 2)
 Command add_mesh_command(CLI::App& root);     // cmd_mesh.cpp     (issue 5)
 Command add_analyze_command(CLI::App& root);  // cmd_analyze.cpp  (issue 4)

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   std::vector<rbc::app::Command> commands;
   commands.push_back(rbc::app::add_run_command(root));
+  commands.push_back(rbc::app::add_resume_command(root));
   commands.push_back(rbc::app::add_info_command(root));
 #ifdef RBC_HAS_MESH_COMMAND
   commands.push_back(rbc::app::add_mesh_command(root));

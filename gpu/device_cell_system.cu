@@ -17,6 +17,7 @@
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "gpu/stage_clock.cuh"
 #include "core/ibm/marker_check.hpp"
+#include "core/io/binary_io.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
 #include "reference/ibm_interpolation.hpp"
@@ -79,6 +80,7 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<unsigned long long> moved;  // max_displacement
   DeviceBuffer<int> first_outside;
   double updates = 0;
+  bool spread = false;  // a force field has been spread onto the fluid (checkpoints save it)
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   SharedAccumulator accumulator = SharedAccumulator::split32;
   TileScatterMapping mapping = TileScatterMapping::candidates;
@@ -169,6 +171,7 @@ void DeviceCellSystem::start(FluidSolver& fluid) {
 void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   Impl& d = *d_;
   double* field = device_of(fluid).device_force_field();
+  d.spread = true;
   d.clock.begin(kMembrane);
   d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
   d.membrane.membrane_node_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
@@ -202,6 +205,46 @@ void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
     d.scale(d.x_a0.data(), d.a0, d.X.data());
     d.clock.end(kVolume);
   }
+  d.check_markers();
+}
+
+// Checkpoints: the same records as reference::CellSystem::save_state, so a run checkpointed on
+// one backend resumes on either.
+void DeviceCellSystem::save_state(FluidSolver& fluid, std::ostream& out) {
+  Impl& d = *d_;
+  std::vector<Vec3> X, X_ind;
+  d.X.download(X);
+  d.X_ind.download(X_ind);
+  io::write_vector(out, X);
+  io::write_vector(out, X_ind);
+  io::write_pod(out, d.updates);
+  std::vector<double> field;
+  if (d.spread) {
+    field.resize(3 * d.g.nodes());
+    RBC_CUDA_CHECK(cudaMemcpy(field.data(), device_of(fluid).device_force_field(), field.size() * sizeof(double),
+                              cudaMemcpyDeviceToHost));
+  }
+  io::write_vector(out, field);
+}
+
+void DeviceCellSystem::restore_state(FluidSolver& fluid, std::istream& in) {
+  Impl& d = *d_;
+  const auto X = io::read_vector<Vec3>(in, "node positions");
+  const auto X_ind = io::read_vector<Vec3>(in, "indicator positions");
+  if (X.size() != static_cast<std::size_t>(d.M) || X_ind.size() != X.size())
+    throw std::runtime_error("checkpoint: the node count does not match the scene's cells");
+  d.X.upload(X);
+  d.X_ind.upload(X_ind);
+  d.updates = io::read_pod<double>(in, "indicator updates");
+  const auto field = io::read_vector<double>(in, "force field");
+  if (!field.empty()) {
+    fluid.set_force_field(field);
+    d.spread = true;
+  }
+  fluid.expect_macroscopic_every_step(true);
+  device_of(fluid).device_velocity();  // u(t_n) with the force of t_{n-1}, before the next spread
+  if (has_viscosity_contrast() && d.updates > 0)  // the field of the last rebuild
+    d.indicator.update(d.X_ind.data(), d.nc, d.tau0, d.lambda, device_of(fluid).device_tau_field());
   d.check_markers();
 }
 

@@ -50,6 +50,8 @@ class DeviceCellSystem final : public run::CellStages {
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override;
   std::vector<Vec3> node_positions() const override { return nodes(); }
+  void save_state(FluidSolver& fluid, std::ostream& out) override;
+  void restore_state(FluidSolver& fluid, std::istream& in) override;
 
   int num_cells() const;
   int num_markers() const;

@@ -1,10 +1,12 @@
 #include "reference/cell_system.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <utility>
 
 #include "core/cells/cell_placement.hpp"
+#include "core/io/binary_io.hpp"
 #include "core/membrane/membrane_parameters.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/ibm_interpolation.hpp"
@@ -126,5 +128,33 @@ bool CellSystem::update_viscosity(FluidSolver& fluid) {
   return true;
 }
 run::CellObservables CellSystem::observe(FluidSolver&, const WallSpeeds& walls) { return observe(u_, walls); }
+
+void CellSystem::save_state(FluidSolver&, std::ostream& out) {
+  io::write_vector(out, X_);
+  io::write_vector(out, X_at_indicator_);
+  io::write_pod(out, indicator_updates_);
+  io::write_vector(out, field_);  // the force field of the last spread (F of t_{n-1})
+}
+
+void CellSystem::restore_state(FluidSolver& fluid, std::istream& in) {
+  auto X = io::read_vector<Vec3>(in, "node positions");
+  auto X_ind = io::read_vector<Vec3>(in, "indicator positions");
+  if (X.size() != X_.size() || X_ind.size() != X_.size())
+    throw std::runtime_error("checkpoint: the node count does not match the scene's cells");
+  X_ = std::move(X);
+  X_at_indicator_ = std::move(X_ind);
+  indicator_updates_ = io::read_pod<double>(in, "indicator updates");
+  field_ = io::read_vector<double>(in, "force field");
+  if (!field_.empty()) fluid.set_force_field(field_);
+  fluid.macroscopic(rho_, u_);                // u(t_n) with the force of t_{n-1}, as advect left it
+  fluid.expect_macroscopic_every_step(true);
+  if (has_viscosity_contrast() && indicator_updates_ > 0) {  // the field of the last rebuild
+    indicator_.update(mech_.reference().mesh, X_at_indicator_);
+    tau_.assign(g_.nodes(), tau0_);
+    update_relaxation_times(indicator_, tau0_, lambda_, tau_);
+    fluid.set_tau_field(tau_);
+  }
+  check_markers_in_channel(g_, X_);
+}
 
 }  // namespace rbc::reference

@@ -43,6 +43,8 @@ class CellSystem final : public run::CellStages {
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override { return indicator_updates_; }
   std::vector<Vec3> node_positions() const override { return X_; }
+  void save_state(FluidSolver& fluid, std::ostream& out) override;
+  void restore_state(FluidSolver& fluid, std::istream& in) override;
 
   // The same stages on explicit host fields (tests drive a step by hand with these).
   void spread_forces(std::vector<double>& force_field);                 // SoA 3N

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/cells/cross_section.hpp"
+#include "core/io/binary_io.hpp"
 
 namespace rbc::cells {
 
@@ -102,6 +103,24 @@ void WallLayer::add_sample(const std::vector<Vec3>& X) {
   const double m = 0.5 * (d.bottom + d.top);
   sum_cdpl2_ += m * m;
   ++samples_;
+}
+
+void WallLayer::save(std::ostream& out) const {
+  io::write_pod(out, samples_);
+  io::write_vector(out, sum_);
+  io::write_vector(out, sum2_);
+  for (double v : {sum_bottom_, sum_top_, sum_cdpl2_}) io::write_pod(out, v);
+}
+
+void WallLayer::restore(std::istream& in) {
+  samples_ = io::read_pod<int>(in, "wall layer samples");
+  sum_ = io::read_vector<double>(in, "wall layer phi sums");
+  sum2_ = io::read_vector<double>(in, "wall layer phi squares");
+  if (sum_.size() != static_cast<std::size_t>(g_.ny) || sum2_.size() != sum_.size())
+    throw std::runtime_error("checkpoint: wall layer rows do not match the lattice");
+  sum_bottom_ = io::read_pod<double>(in, "wall layer sums");
+  sum_top_ = io::read_pod<double>(in, "wall layer sums");
+  sum_cdpl2_ = io::read_pod<double>(in, "wall layer sums");
 }
 
 std::vector<double> WallLayer::y_a0() const {

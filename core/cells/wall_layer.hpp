@@ -10,6 +10,8 @@
 //    holds membrane nodes, the distance from each wall to the nearest node; the layer thickness
 //    of a wall is the mean over those bins, in a0.
 // WallLayer averages both over the samples of a window (the run driver's t >= t_end / 2).
+#include <istream>
+#include <ostream>
 #include <vector>
 
 #include "core/lbm/grid.hpp"
@@ -34,6 +36,9 @@ class WallLayer {
  public:
   WallLayer(const Grid& g, double a0, double Lx, double Lz, std::vector<membrane::Tri> tri, int nodes_per_cell);
   void add_sample(const std::vector<Vec3>& X);
+  // The sums so far, for checkpoints (core/run/checkpoint.hpp).
+  void save(std::ostream& out) const;
+  void restore(std::istream& in);
 
   int samples() const { return samples_; }
   int bins_x() const { return bins_x_; }

@@ -3,6 +3,8 @@
 // spread onto the lattice (immersed boundary), membrane nodes moved with the fluid, the viscosity
 // field rebuilt from the membranes, and the per-step observables. reference/cell_system.hpp is
 // the OpenMP implementation; the CUDA one plugs in here too (issue 7).
+#include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,14 @@ class CellStages {
   // All cells' membrane node positions (lattice units, unwrapped; cell c's nodes at
   // [c n, (c+1) n)), for the host-side profiles of core/cells/wall_layer.hpp. The GPU downloads.
   virtual std::vector<Vec3> node_positions() const = 0;
+  // Checkpoints (core/run/checkpoint.hpp), taken between steps: what a resumed run needs to go on
+  // bit for bit -- the node positions, those of the last indicator rebuild, the rebuild count,
+  // and the force field last spread onto the fluid (it enters the velocity of the current time).
+  virtual void save_state(FluidSolver& fluid, std::ostream& out) = 0;
+  // In place of start(), after the fluid's populations are restored: the nodes, the fluid's
+  // force field and the velocity of the current time, and the viscosity field rebuilt from the
+  // positions of the last rebuild.
+  virtual void restore_state(FluidSolver& fluid, std::istream& in) = 0;
 };
 
 }  // namespace rbc::run

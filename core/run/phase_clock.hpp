@@ -14,6 +14,9 @@ class PhaseClock {
   static constexpr const char* kNames[kCount] = {"fluid",           "membrane_and_spreading", "node_update",
                                                  "viscosity_field", "observables",            "output"};
   PhaseClock() : last_(std::chrono::steady_clock::now()) {}
+  // Resumed runs (core/run/checkpoint.hpp) go on from the seconds of the earlier invocations.
+  explicit PhaseClock(const std::array<double, kCount>& earlier) : PhaseClock() { seconds_ = earlier; }
+  const std::array<double, kCount>& all() const { return seconds_; }
   // Charges the time since the previous lap to phase p.
   void lap(Phase p) {
     const auto t = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 #include "core/run/run_driver.hpp"
 
+#include "core/run/checkpoint.hpp"
 #include "core/run/phase_clock.hpp"
 
 #include <unistd.h>
@@ -144,10 +145,11 @@ void write_fields(const std::string& dir, int index, double strain, const FluidS
 
 RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& solver, const RunOptions& opt,
                     CellStages* cells) {
-  fs::create_directories(opt.out_dir);
-  {
+  const std::string scene_toml = s.to_toml(), ts_path = opt.out_dir + "/timeseries.csv";
+  if (!opt.resume) {
+    fs::create_directories(opt.out_dir);
     std::ofstream sc(opt.out_dir + "/scene.toml");
-    sc << s.to_toml();
+    sc << scene_toml;
   }
   const StagePlan plan = assemble_stages(s, u);
   std::cerr << "stages:";
@@ -156,29 +158,36 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   for (const auto& st : plan.run) std::cerr << "  + " << st.name << ": " << st.detail << "\n";
   for (const auto& st : plan.left_out) std::cerr << "  - " << st.name << " (left out: " << st.detail << ")\n";
 
-  std::ofstream ts(opt.out_dir + "/timeseries.csv");
-  ts << "t,gamma_dot,wall_stress";
-  if (cells) ts << ",mu_sp,N1,N2,taylor_D,a_max,theta,T1,T_iso";
-  ts << "\n";
+  std::ofstream ts;
+  if (!opt.resume) {
+    ts.open(ts_path);
+    ts << "t,gamma_dot,wall_stress";
+    if (cells) ts << ",mu_sp,N1,N2,taylor_D,a_max,theta,T1,T_iso";
+    ts << "\n";
+  }
   ts.precision(12);
 
   const ShearProtocol shear{s.oscillatory(), u.f, u.U_wall};
   const Grid& g = solver.grid();
   const double lups_per_step = static_cast<double>(g.nodes());
-  std::vector<double> t_s, gd_s, tw_s, mu_s;  // kept for the summary
-  std::vector<std::pair<double, std::string>> snapshots;
-  int vtk_index = 0;
-  double next_vtk = s.vtk_interval > 0 ? s.vtk_interval * u.steps_per_strain : -1;
-  double next_sample = u.sample_every;
+  // What the loop carries from step to step (a checkpoint saves it; core/run/checkpoint.hpp).
+  LoopState st;
+  st.next_vtk = s.vtk_interval > 0 ? s.vtk_interval * u.steps_per_strain : -1;
+  st.next_sample = u.sample_every;
+  st.next_checkpoint = s.checkpoint_interval > 0 ? s.checkpoint_interval * u.steps_per_strain : -1;
+  st.u_prof.assign(g.ny, {});
+  auto &t_s = st.t_s, &gd_s = st.gd_s, &tw_s = st.tw_s, &mu_s = st.mu_s;  // kept for the summary
+  auto& snapshots = st.snapshots;
+  int& vtk_index = st.vtk_index;
+  double &next_vtk = st.next_vtk, &next_sample = st.next_sample;
   // Analysis window: the last whole periods (at most 10), after at least half the run so the
   // start-up transient has decayed (the DFT analysis of core/analysis refines this).
   const bool profile = s.oscillatory() && !s.has_cells();
   const int window_periods = s.oscillatory() ? static_cast<int>(std::min(10.0, std::floor(s.t_end * s.f_in / 2))) : 0;
   const double t_window = window_periods > 0 ? s.t_end - window_periods / s.f_in : 1e300;
-  std::vector<double> t_prof;
-  std::vector<std::vector<double>> u_prof(g.ny);
+  auto& t_prof = st.t_prof;
+  auto& u_prof = st.u_prof;
   std::vector<double> rho_f, u_f;
-  if (cells) cells->start(solver);  // velocity at t_0 for the first observables; viscosity field
   // phi_y and the cell-depleted layer over the second half of the run (core/cells/wall_layer.hpp).
   std::unique_ptr<cells::WallLayer> layer;
   const double t_layer = 0.5 * s.t_end;
@@ -186,15 +195,25 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     const membrane::TriMesh mesh = cells::reference_shape(s);
     layer = std::make_unique<cells::WallLayer>(g, u.a0, s.Lx, s.Lz, mesh.elements, mesh.num_nodes());
   }
-  WallExchange previous{};
+  RunResult r;
+  if (opt.resume) {  // in place of the initial state: the checkpoint's, and its rows
+    st = read_checkpoint(opt.out_dir, scene_toml, solver, cells, layer.get());
+    fs::resize_file(ts_path, static_cast<std::uintmax_t>(st.ts_bytes));  // drop rows past the checkpoint
+    ts.open(ts_path, std::ios::app);
+    r.last = st.last;
+    r.resumed_from_step = st.n;
+  } else if (cells) {
+    cells->start(solver);  // velocity at t_0 for the first observables; viscosity field
+  }
+  WallExchange& previous = st.previous;
+  const long long n0 = st.n;
   const bool tty = isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_print = t0;
-  RunResult r;
   // Rows are at integer times t_n (n >= 1): the cells' state is that of t_n, before step n; the
   // wall stress is the mean of the exchanges of steps n-1 and n (at t_n -+ 1/2): second order.
-  PhaseClock clock;
-  for (long long n = 0; n < u.total_steps; ++n) {
+  PhaseClock clock(st.phase_seconds);
+  for (long long n = n0; n < u.total_steps; ++n) {
     clock.lap(PhaseClock::kOutput);  // the previous step's bookkeeping, VTK and progress
     const bool sample = n >= 1 && n >= next_sample;
     CellObservables obs{};
@@ -260,10 +279,27 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       last_print = now;
       ts.flush();  // rows on disk as the run goes (tail -f timeseries.csv)
       const double el = std::chrono::duration<double>(now - t0).count();
-      const double sps = (n + 1) / el;
+      const double sps = (n + 1 - n0) / el;
       std::fprintf(stderr, "%sstrain %9.3f / %.3f (%5.1f%%)  %9.1f steps/s  %8.2f MLUPS  ETA %s%s",
                    tty ? "\r" : "", (n + 1) * u.gamma_dot0, s.t_end, 100.0 * (n + 1) / u.total_steps, sps,
                    sps * lups_per_step * 1e-6, hms((u.total_steps - n - 1) / sps).c_str(), tty ? "  " : "\n");
+    }
+    if (st.next_checkpoint > 0 && n + 1 >= st.next_checkpoint && n + 1 < u.total_steps) {
+      st.next_checkpoint += s.checkpoint_interval * u.steps_per_strain;
+      st.n = n + 1;
+      ts.flush();
+      st.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
+      st.last = r.last;
+      st.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      st.phase_seconds = clock.all();
+      write_checkpoint(opt.out_dir, scene_toml, st, solver, cells, layer.get());
+      st.wall_seconds -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (opt.stop_after_steps > 0 && n + 1 >= opt.stop_after_steps) {  // as if killed here (tests)
+      ts.flush();
+      r.stopped = true;
+      r.steps = n + 1;
+      return r;
     }
   }
   ts.flush();
@@ -272,7 +308,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     if (cells || p == PhaseClock::kFluid || p == PhaseClock::kOutput)
       r.phase_seconds.emplace_back(PhaseClock::kNames[p], clock.seconds(p));
   r.steps = u.total_steps;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = st.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = r.steps * lups_per_step / std::max(r.wall_seconds, 1e-12) * 1e-6;
   if (opt.progress && tty) std::fprintf(stderr, "\n");
   if (s.vtk) write_fields(opt.out_dir, vtk_index++, u.total_steps * u.gamma_dot0, solver, u, snapshots);
@@ -342,6 +378,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   j.begin_object();
   j.field("scene", s.name).field("backend", solver.backend()).field("threads", opt.threads);
   j.field("steps", r.steps).field("wall_seconds", r.wall_seconds).field("mlups", r.mlups);
+  if (r.resumed_from_step >= 0) j.field("resumed_from_step", r.resumed_from_step);
   j.key("phase_seconds").begin_object();  // the time loop by phase (core/run/phase_clock.hpp)
   for (const auto& [name, sec] : r.phase_seconds) j.field(name, sec);
   j.end_object();

@@ -21,6 +21,10 @@ struct RunOptions {
   std::string out_dir;
   int threads = 1;
   bool progress = true;
+  // Go on from out_dir/checkpoint.bin (`rbcrheo resume`; core/run/checkpoint.hpp): the scene
+  // must be the run's own, and timeseries.csv loses the rows written after the checkpoint.
+  bool resume = false;
+  long long stop_after_steps = 0;  // > 0: stop after this step as if killed (tests of resume)
 };
 
 struct Stage {
@@ -34,7 +38,9 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u);
 
 struct RunResult {
   long long steps = 0;
-  double wall_seconds = 0, mlups = 0;
+  double wall_seconds = 0, mlups = 0;  // wall_seconds: all invocations of a resumed run
+  long long resumed_from_step = -1;    // >= 0: this invocation resumed a checkpoint of that step
+  bool stopped = false;                // stop_after_steps ended it; nothing after the rows written
   // Oscillatory runs: wall-stress harmonic over the last whole periods vs the Stokes layer.
   bool has_fit = false;
   int fit_periods = 0;

@@ -222,6 +222,7 @@ Scene load_scene_text(const std::string& text, const std::string& source,
   sc.vtk = get<bool>(root, "output", "vtk");
   sc.vtk_interval = get<double>(root, "output", "vtk_interval");
   sc.progress_seconds = get<double>(root, "output", "progress_seconds");
+  sc.checkpoint_interval = get<double>(root, "output", "checkpoint_interval");
   return sc;
 }
 
@@ -266,7 +267,7 @@ std::string Scene::to_toml() const {
     << "\nGs = " << R(Gs) << "\na0 = " << R(a0) << "\n";
   o << "[gpu]\nspreading = " << q(spreading) << "\n";
   o << "[output]\nvtk = " << (vtk ? "true" : "false") << "\nvtk_interval = " << R(vtk_interval)
-    << "\nprogress_seconds = " << R(progress_seconds) << "\n";
+    << "\nprogress_seconds = " << R(progress_seconds) << "\ncheckpoint_interval = " << R(checkpoint_interval) << "\n";
   return o.str();
 }
 

@@ -35,6 +35,7 @@ struct Scene {
   // [output]
   bool vtk = true;
   double vtk_interval = 0, progress_seconds = 2;
+  double checkpoint_interval = 0;  // strain between checkpoints; 0: none (core/run/checkpoint.hpp)
 
   bool oscillatory() const { return mode == "oscillatory"; }
   bool has_cells() const { return count > 0 || phi > 0; }

@@ -86,6 +86,8 @@ std::vector<KeySpec> build() {
            "strain between VTK snapshots; 0 = final snapshot only"),
       real("output", "progress_seconds", "s", "2.0", 0, true, 3600, false,
            "wall-clock seconds between progress lines"),
+      real("output", "checkpoint_interval", "strain", "0.0", 0, false, 1e7, false,
+           "strain between checkpoints (checkpoint.bin; rbcrheo resume DIR continues bit for bit); 0 = none"),
   };
 }
 

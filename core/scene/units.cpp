@@ -112,6 +112,12 @@ LatticeUnits derive_units(const scene::Scene& s) {
       << " VTK snapshots; allowed: vtk_interval >= t_end/10000 = " << s.t_end / 10000;
     throw InputError(o.str());
   }
+  if (s.checkpoint_interval > 0 && s.t_end / s.checkpoint_interval > 10000) {
+    o << "scene key output.checkpoint_interval = " << s.checkpoint_interval << ": would write "
+      << s.t_end / s.checkpoint_interval << " checkpoints; allowed: checkpoint_interval >= t_end/10000 = "
+      << s.t_end / 10000 << " (or 0: none)";
+    throw InputError(o.str());
+  }
   if (s.count > 1 || s.phi > 0) {
     // Several cells (docs/scenes.md, "Several cells"): the same placement the solvers use, so a
     // scene whose cells do not fit fails here, before anything is written.

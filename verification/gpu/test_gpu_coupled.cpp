@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -67,7 +68,8 @@ struct Run {
   long long steps;
 };
 
-Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir) {
+Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const std::string& dir, bool resume = false,
+        long long stop_after = 0) {
   const auto s = scene::load_scene_text(text, "coupled", sets);
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
@@ -80,7 +82,10 @@ Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const 
     cells = std::make_unique<reference::CellSystem>(s, u);
   }
   run::initialise_at_rest(*solver);
-  const run::RunResult r = run::run_scene(s, u, *solver, {dir, omp_get_max_threads(), false}, cells.get());
+  run::RunOptions opt{dir, omp_get_max_threads(), false};
+  opt.resume = resume;
+  opt.stop_after_steps = stop_after;
+  const run::RunResult r = run::run_scene(s, u, *solver, opt, cells.get());
   auto slurp = [&](const char* f) {
     std::ifstream in(dir + "/" + f);
     std::stringstream b;
@@ -172,4 +177,43 @@ TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
   // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator
   // batches and per-cell sums over several cells in one whole run).
   compare_runs(kRbc, "three_rbcs", kRbcLong + test::kThreeCells);
+}
+
+// Checkpoints cross the backends (core/run/checkpoint.hpp): three RBCs (lambda = 5) checkpointed
+// every 0.5 strain on one backend, stopped at step 1,000 and resumed on the other from step 960.
+// Verification build: the resumed timeseries.csv and phi_y.csv are the uninterrupted reference's,
+// byte for byte (the GPU saves and restores the same records); fast build: within the 1e-8 of
+// the whole-run comparison above.
+namespace {
+void resume_across_backends() {
+  const std::vector<std::string> sets = kRbcLong + test::kThreeCells;
+  const std::string base = testing::TempDir() + "gpu_ckpt_";
+  const Run ref = run(kRbc, sets, false, base + "ref");
+  const auto with_ckpt = sets + std::vector<std::string>{"output.checkpoint_interval=0.5"};
+  for (const bool first_on_gpu : {false, true}) {
+    const std::string dir = base + (first_on_gpu ? "gpu_then_ref" : "ref_then_gpu");
+    std::filesystem::remove_all(dir);
+    run(kRbc, with_ckpt, first_on_gpu, dir, false, 1000);
+    const Run resumed = run(kRbc, with_ckpt, !first_on_gpu, dir, true);
+    ASSERT_EQ(resumed.steps, ref.steps);
+    if (kExact) {
+      EXPECT_EQ(resumed.csv, ref.csv) << dir << ": resumed time series differs from the uninterrupted run";
+      EXPECT_EQ(resumed.phi, ref.phi) << dir;
+    } else {
+      double dD, dmu;
+      max_rel_differences(resumed.csv, ref.csv, dD, dmu);
+      EXPECT_LE(dD, 1e-8) << dir;
+      EXPECT_LE(dmu, 1e-8) << dir;
+    }
+    std::printf("[coupled, %s build] checkpoint %s: resumed at step 960, timeseries.csv identical to the "
+                "uninterrupted reference: %s\n",
+                kExact ? "verification" : "fast", first_on_gpu ? "GPU -> reference" : "reference -> GPU",
+                resumed.csv == ref.csv ? "yes" : "no");
+  }
+}
+}  // namespace
+
+TEST(GpuCoupled, CheckpointsResumeOnTheOtherBackend) {
+  RBC_REQUIRE_GPU();
+  resume_across_backends();
 }

@@ -117,6 +117,9 @@ TEST(Units, RefusesUnstableOrIllPosedCombinations) {
   // A run that ends before its first row (default: 100 rows per period of 5 strain) names t_end.
   EXPECT_TRUE(contains(msg("[shear]\nt_end = 0.05\n"), "shear.t_end = 0.05")) << msg("[shear]\nt_end = 0.05\n");
   EXPECT_TRUE(msg("[shear]\nt_end = 0.11\n").empty());
+  // More than 10,000 checkpoints (as for VTK snapshots) names the key and the smallest interval.
+  EXPECT_TRUE(contains(msg("[shear]\nt_end = 100.0\n[output]\ncheckpoint_interval = 0.001\n"),
+                       "checkpoint_interval >= t_end/10000 = 0.01"));
   // A gap too narrow for any y names domain.H and its lower bound, 2 (1 + 2/a0_nodes) = 3 at 4 nodes.
   const std::string narrow = msg("[domain]\nH = 2.0\na0_nodes = 4\n[cells]\ncount = 1\n");
   EXPECT_TRUE(contains(narrow, "domain.H = 2")) << narrow;
