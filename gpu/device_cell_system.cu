@@ -243,6 +243,7 @@ void DeviceCellSystem::restore_state(FluidSolver& fluid, std::istream& in) {
   }
   fluid.expect_macroscopic_every_step(true);
   device_of(fluid).device_velocity();  // u(t_n) with the force of t_{n-1}, before the next spread
+  d.clear_all = true;  // the spreaders' records of written nodes are empty: clear the whole field once
   if (has_viscosity_contrast() && d.updates > 0)  // the field of the last rebuild
     d.indicator.update(d.X_ind.data(), d.nc, d.tau0, d.lambda, device_of(fluid).device_tau_field());
   d.check_markers();

@@ -1,8 +1,8 @@
 #include "reference/cell_system.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <cstdio>
+#include <stdexcept>
 #include <utility>
 
 #include "core/cells/cell_placement.hpp"
@@ -148,6 +148,8 @@ void CellSystem::restore_state(FluidSolver& fluid, std::istream& in) {
   if (!field_.empty()) fluid.set_force_field(field_);
   fluid.macroscopic(rho_, u_);                // u(t_n) with the force of t_{n-1}, as advect left it
   fluid.expect_macroscopic_every_step(true);
+  // field_ still holds F(t_{n-1}); the fresh spreader's first call clears the whole field (it
+  // has no record of written nodes yet), so none of it reaches the next step.
   if (has_viscosity_contrast() && indicator_updates_ > 0) {  // the field of the last rebuild
     indicator_.update(mech_.reference().mesh, X_at_indicator_);
     tau_.assign(g_.nodes(), tau0_);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "core/io/binary_io.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
@@ -132,4 +133,43 @@ TEST(Checkpoint, BadResumesAreRefused) {
     EXPECT_NE(std::string(e.what()).find("checkpoint_interval"), std::string::npos) << e.what();
   }
   fs::remove_all(d);
+}
+
+// The force field saved in a checkpoint serves only the velocity of the current time: the first
+// spread after a resume must not keep any of it. A checkpoint whose field is 1e-3 at every node
+// (where the real one is zero away from the cells) is restored; one step later the populations
+// equal those of the run that never stopped, bit for bit. It holds because a fresh spreader's
+// first call clears the whole field (ForceSpreader, no previous call); one that cleared only its
+// own nodes would leave 1e-3 on every other node. The GPU resets its spreaders likewise
+// (DeviceCellSystem::restore_state sets clear_all).
+TEST(Checkpoint, RestoredForceFieldIsNotSpreadAgain) {
+  const auto s = scene::load_scene_text(test::kSmallRbcSaos, "ckpt", {});
+  const auto u = derive_units(s);
+  const WallSpeeds walls{};
+  reference::LbmSolver fa(u.grid, u.tau0), fb(u.grid, u.tau0);
+  run::initialise_at_rest(fa);
+  reference::CellSystem ca(s, u), cb(s, u);
+  ca.start(fa);
+  ca.spread_forces(fa);
+  fa.step(walls);
+  ca.advect(fa, walls);
+  ca.update_viscosity(fa);
+  // State between steps 1 and 2, with a dirty force field.
+  std::stringstream ss;
+  io::write_vector(ss, ca.nodes());
+  io::write_vector(ss, ca.nodes());  // indicator positions: rebuilt from these
+  io::write_pod(ss, 1.0);
+  io::write_vector(ss, std::vector<double>(3 * u.grid.nodes(), 1e-3));
+  std::vector<double> f;
+  fa.get_populations(f);
+  fb.set_populations(f);
+  cb.restore_state(fb, ss);
+  ca.spread_forces(fa);
+  cb.spread_forces(fb);
+  fa.step(walls);
+  fb.step(walls);
+  std::vector<double> ga, gb;
+  fa.get_populations(ga);
+  fb.get_populations(gb);
+  EXPECT_TRUE(ga == gb) << "the restored force field leaked into the next step";
 }
