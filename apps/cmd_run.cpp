@@ -67,7 +67,7 @@ int execute(const scene::Scene& s, const RunArgs& a, bool resume) {
     std::printf("  %-34s %12.6f %12.6f %10.2e\n", "delta / pi (stress vs gamma_dot)", r.delta / M_PI,
                 r.delta_theory / M_PI, std::fabs(r.delta / r.delta_theory - 1));
   }
-  if (cells) {
+  if (cells && r.samples > 0) {
     std::printf("cell at the end: mu_sp %.5f  N1 %.5f  N2 %.5f  D %.5f  a_max/a0 %.5f  theta/pi %.5f  "
                 "T1 %.5f  T_iso %.5f\n",
                 r.last.mu_sp, r.last.N1, r.last.N2, r.last.taylor_D, r.last.a_max, r.last.theta / M_PI,

@@ -308,6 +308,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     if (cells || p == PhaseClock::kFluid || p == PhaseClock::kOutput)
       r.phase_seconds.emplace_back(PhaseClock::kNames[p], clock.seconds(p));
   r.steps = u.total_steps;
+  r.samples = static_cast<long long>(t_s.size());
   r.wall_seconds = st.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = r.steps * lups_per_step / std::max(r.wall_seconds, 1e-12) * 1e-6;
   if (opt.progress && tty) std::fprintf(stderr, "\n");
@@ -402,7 +403,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     j.field("warnings", r.rheology_warnings);
     j.end_object();
   }
-  if (cells) {
+  if (cells && !t_s.empty()) {  // a run shorter than one sampling interval has no row
     j.key("last_cell_observables").begin_object();
     j.field("mu_sp", r.last.mu_sp).field("N1", r.last.N1).field("N2", r.last.N2).field("taylor_D", r.last.taylor_D);
     j.field("a_max", r.last.a_max).field("theta", r.last.theta).field("T1", r.last.T1).field("T_iso", r.last.T_iso);

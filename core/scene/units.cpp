@@ -100,12 +100,13 @@ LatticeUnits derive_units(const scene::Scene& s) {
     throw InputError(o.str());
   }
   // The first row is at step ceil(sample_every) and the loop's last sampled step is total_steps - 1
-  // (core/run/run_driver.cpp), so a shorter run would write an empty time series.
+  // (core/run/run_driver.cpp): a shorter run is valid but writes no time-series row.
   if (std::ceil(u.sample_every - 1e-9) > static_cast<double>(u.total_steps - 1)) {
-    const double interval = u.sample_every / u.steps_per_strain;
-    o << "scene key shear.t_end = " << s.t_end << ": ends before the first time-series row (rows every " << interval
-      << " strain, " << u.sample_every << " steps); allowed: t_end > " << std::ceil(u.sample_every - 1e-9) / u.steps_per_strain;
-    throw InputError(o.str());
+    std::ostringstream w;
+    w << "shear.t_end = " << s.t_end << " ends before the first time-series row (rows every "
+      << u.sample_every / u.steps_per_strain << " strain): timeseries.csv will hold only its header; "
+      << "t_end > " << std::ceil(u.sample_every - 1e-9) / u.steps_per_strain << " gives a row";
+    u.warnings.push_back(w.str());
   }
   if (s.vtk && s.vtk_interval > 0 && s.t_end / s.vtk_interval > 10000) {
     o << "scene key output.vtk_interval = " << s.vtk_interval << ": would write " << s.t_end / s.vtk_interval
