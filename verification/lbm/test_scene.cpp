@@ -114,14 +114,14 @@ TEST(Units, RefusesUnstableOrIllPosedCombinations) {
   EXPECT_TRUE(contains(msg("[shear]\nsamples_per_period = 100000\nf_in = 50.0\n"), "shear.samples_per_period"));
   EXPECT_TRUE(contains(msg("[cells]\nphi = 0.6\n"), "cells.phi"));  // more than fit the box
   EXPECT_TRUE(contains(msg("[cells]\ncount = 1\ny = 4.5\n"), "cells.y = 4.5"));
-  // A run that ends before its first row (default: 100 rows per period of 5 strain) is valid,
+  // A run that ends before its first row (schema defaults: 100 rows per period of 10 strain) is valid,
   // with a warning that names t_end and the length that gives a row.
   EXPECT_TRUE(msg("[shear]\nt_end = 0.05\n").empty());
   {
     const auto w = derive_units(scene::load_scene_text("[shear]\nt_end = 0.05\n", "t")).warnings;
     ASSERT_EQ(w.size(), 1u);
     EXPECT_TRUE(contains(w[0], "shear.t_end = 0.05")) << w[0];
-    EXPECT_TRUE(contains(w[0], "t_end > 0.05")) << w[0];
+    EXPECT_TRUE(contains(w[0], "t_end > 0.1")) << w[0];
     EXPECT_TRUE(derive_units(scene::load_scene_text("[shear]\nt_end = 0.11\n", "t")).warnings.empty());
   }
   // More than 10,000 checkpoints (as for VTK snapshots) names the key and the smallest interval.
