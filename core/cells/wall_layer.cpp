@@ -27,29 +27,38 @@ std::vector<double> phi_profile(const std::vector<Vec3>& X, const std::vector<me
     throw std::invalid_argument("phi_profile: node count is not a multiple of the nodes per cell");
   // A(Y_j) = -Σ_T (n_y dS)(T ∩ {y < Y_j}) (cross_section.hpp): triangles cut by the plane are
   // clipped; triangles wholly below add their whole projected area, kept as a running sum over
-  // the rows the cell spans only (above its top the closed surface adds exactly zero).
-  std::vector<double> area(g.ny, 0.0), whole;
-  const std::size_t cells = X.size() / n;
-  for (std::size_t c = 0; c < cells; ++c) {
-    const Vec3* x = X.data() + c * n;
+  // the rows the cell spans only (above its top the closed surface adds exactly zero). Each
+  // cell's rows are summed on their own (in parallel), then added to the profile in cell order,
+  // so the result does not depend on the thread count.
+  const long cells = static_cast<long>(X.size() / n);
+  std::vector<int> first(cells);
+  std::vector<std::vector<double>> own(cells);  // A of cell c on rows first[c], first[c] + 1, ...
+#pragma omp parallel for schedule(dynamic, 4)
+  for (long c = 0; c < cells; ++c) {
+    const Vec3* x = X.data() + static_cast<std::size_t>(c) * n;
     const Vec3 shift{x[0].x, 0.0, x[0].z};  // A is shift-invariant in x, z; keeps products small
     double cell_lo = x[0].y, cell_hi = x[0].y;
     for (int i = 1; i < n; ++i) cell_lo = std::min(cell_lo, x[i].y), cell_hi = std::max(cell_hi, x[i].y);
     const int r0 = first_row_above(cell_lo, g.ny), r1 = first_row_above(cell_hi, g.ny);
-    whole.assign(r1 - r0 + 1, 0.0);
+    std::vector<double> area(r1 - r0, 0.0), whole(r1 - r0 + 1, 0.0);
     for (const auto& t : tri) {
       const Vec3 a = x[t.v[0]] - shift, b = x[t.v[1]] - shift, d = x[t.v[2]] - shift;
       const double lo = std::min({a.y, b.y, d.y}), hi = std::max({a.y, b.y, d.y});
       const int j_cut = first_row_above(lo, g.ny), j_whole = first_row_above(hi, g.ny);
-      for (int j = j_cut; j < j_whole; ++j) area[j] -= clipped_projected_area(a, b, d, j + 0.5);
+      for (int j = j_cut; j < j_whole; ++j) area[j - r0] -= clipped_projected_area(a, b, d, j + 0.5);
       whole[j_whole - r0] += clipped_projected_area(a, b, d, std::numeric_limits<double>::infinity());
     }
     double below = 0.0;
     for (int j = r0; j < r1; ++j) {
       below += whole[j - r0];
-      area[j] -= below;
+      area[j - r0] -= below;
     }
+    first[c] = r0;
+    own[c] = std::move(area);
   }
+  std::vector<double> area(g.ny, 0.0);
+  for (long c = 0; c < cells; ++c)
+    for (std::size_t k = 0; k < own[c].size(); ++k) area[first[c] + k] += own[c][k];
   const double plane = static_cast<double>(g.nx) * g.nz;
   std::vector<double> phi(g.ny);
   for (int j = 0; j < g.ny; ++j) phi[j] = area[j] / plane;

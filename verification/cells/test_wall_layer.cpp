@@ -3,6 +3,7 @@
 // octahedron is checked to rounding; an icosphere lies between its inscribed and circumscribed
 // spheres; the profile's midpoint sum is the volume within the midpoint rule's bound.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -151,4 +152,26 @@ TEST(WallLayer, TimeStatistics) {
   EXPECT_DOUBLE_EQ(w.cdpl(), 0.5 * (d.bottom + d.top));
   for (double s : w.phi_std()) EXPECT_NEAR(s, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(w.dy_max(), (5.5) / 4.0);  // rows 5 and 6 (Y = 5.5, 6.5), 5.5 from each wall
+}
+
+// The profile is summed per cell and then in cell order (wall_layer.cpp), so 1 and 2 threads give
+// the same bits (DESIGN principle 3); 13 icospheres (level 3) at scattered positions.
+TEST(WallLayer, ProfileIsIndependentOfTheThreadCount) {
+  const Grid g{40, 30, 40};
+  const auto m = membrane::make_icosphere(3, 3.5);
+  std::vector<Vec3> X;
+  for (int c = 0; c < 13; ++c) {
+    const auto cell = placed(m, {3.0 + 7.3 * c, 5.0 + 1.55 * c, 40.0 - 5.1 * c});
+    X.insert(X.end(), cell.begin(), cell.end());
+  }
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = cells::phi_profile(X, m.elements, m.num_nodes(), g);
+  omp_set_num_threads(2);
+  const auto two = cells::phi_profile(X, m.elements, m.num_nodes(), g);
+  omp_set_num_threads(threads);
+  EXPECT_TRUE(one == two);
+  double s = 0;
+  for (double p : one) s += p;
+  EXPECT_GT(s, 0.0);
 }
