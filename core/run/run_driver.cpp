@@ -1,8 +1,5 @@
 #include "core/run/run_driver.hpp"
 
-#include "core/run/checkpoint.hpp"
-#include "core/run/phase_clock.hpp"
-
 #include <unistd.h>
 
 #include <chrono>
@@ -25,6 +22,8 @@
 #include "core/io/json_writer.hpp"
 #include "core/io/lattice_json.hpp"
 #include "core/io/vtk_writer.hpp"
+#include "core/run/checkpoint.hpp"
+#include "core/run/phase_clock.hpp"
 #include "core/shear_protocol.hpp"
 
 namespace rbc::run {
@@ -207,6 +206,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   }
   WallExchange& previous = st.previous;
   const long long n0 = st.n;
+  const double wall_before = st.wall_seconds;  // earlier invocations of a resumed run
   const bool tty = isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_print = t0;
@@ -290,10 +290,9 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       ts.flush();
       st.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
       st.last = r.last;
-      st.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      st.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       st.phase_seconds = clock.all();
       write_checkpoint(opt.out_dir, scene_toml, st, solver, cells, layer.get());
-      st.wall_seconds -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     if (opt.stop_after_steps > 0 && n + 1 >= opt.stop_after_steps) {  // as if killed here (tests)
       ts.flush();
@@ -309,7 +308,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       r.phase_seconds.emplace_back(PhaseClock::kNames[p], clock.seconds(p));
   r.steps = u.total_steps;
   r.samples = static_cast<long long>(t_s.size());
-  r.wall_seconds = st.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = r.steps * lups_per_step / std::max(r.wall_seconds, 1e-12) * 1e-6;
   if (opt.progress && tty) std::fprintf(stderr, "\n");
   if (s.vtk) write_fields(opt.out_dir, vtk_index++, u.total_steps * u.gamma_dot0, solver, u, snapshots);

@@ -214,7 +214,7 @@ double gpu_memory_estimate(const scene::Scene& s, const LatticeUnits& u) {
   double markers = 0;
   if (s.has_cells()) {
     const membrane::TriMesh ref = cells::reference_shape(s);
-    const int N = (s.count > 1 || s.phi > 0) ? cells::requested_cells(s, u, cells::reference_volume(ref)) : 1;
+    const int N = cells::requested_cells(s, u, cells::reference_volume(ref));
     markers = static_cast<double>(N) * ref.num_nodes();
   }
   const double per_marker = s.spreading == "gather" ? 455.5 + 1951.0 : 455.5;
