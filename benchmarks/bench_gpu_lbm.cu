@@ -2,6 +2,7 @@
 // Byte model per node and step (two lattices, SoA, each population read once, written once):
 //   FP64: 2 * 19 * 8 = 304 B;  FP32 storage: 2 * 19 * 4 = 152 B;
 //   + tau field 8 B; + force field 24 B; walls: 24 B per wall node (2/ny of the nodes).
+//   TRT moves the same bytes as BGK (tau- is computed per node from tau+ and Lambda).
 // Flop model: ~ 270 FP64 flop/node (moments, 19 equilibria, relaxation), 0.9 flop/B: memory bound.
 // Timing: CUDA events around 20 steps after 10 warm-up steps, median of 15 repeats.
 #include <benchmark/benchmark.h>
@@ -47,9 +48,10 @@ void BM_Copy16(benchmark::State& st) {
 }
 
 void run_lbm(benchmark::State& st, const std::string& key, gpu::Storage storage, bool tau_field, bool force_field,
-             double bytes_per_node) {
+             double bytes_per_node, bool trt = false) {
   auto s = gpu::make_lbm_solver(kGrid, 1.0, storage);
   run::initialise_at_rest(*s);
+  if (trt) s->set_collision({lbm::CollisionModel::trt, 3.0 / 16.0});
   if (tau_field) s->set_tau_field(std::vector<double>(kGrid.nodes(), 0.8));
   if (force_field) s->set_force_field(std::vector<double>(3 * kGrid.nodes(), 1e-7));
   double ms = 0;
@@ -69,6 +71,12 @@ void BM_LbmFp64(benchmark::State& st) { run_lbm(st, "fp64", gpu::Storage::fp64, 
 void BM_LbmFp64TauField(benchmark::State& st) { run_lbm(st, "fp64+tau", gpu::Storage::fp64, true, false, 312); }
 void BM_LbmFp64ForceField(benchmark::State& st) { run_lbm(st, "fp64+force", gpu::Storage::fp64, false, true, 328); }
 void BM_LbmFp32Storage(benchmark::State& st) { run_lbm(st, "fp32-storage", gpu::Storage::fp32, false, false, 152); }
+// TRT (core/lbm/trt_collision.hpp): the same bytes; tau- costs one division more per node.
+void BM_LbmTrtFp64(benchmark::State& st) { run_lbm(st, "trt-fp64", gpu::Storage::fp64, false, false, 304, true); }
+void BM_LbmTrtFp64TauForce(benchmark::State& st) {
+  run_lbm(st, "trt-fp64+tau+F", gpu::Storage::fp64, true, true, 336, true);
+}
+void BM_LbmFp64TauForce(benchmark::State& st) { run_lbm(st, "fp64+tau+F", gpu::Storage::fp64, true, true, 336); }
 }  // namespace
 
 BENCHMARK(BM_Copy16)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
@@ -76,6 +84,9 @@ BENCHMARK(BM_LbmFp64)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisec
 BENCHMARK(BM_LbmFp64TauField)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmFp64ForceField)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmFp32Storage)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LbmFp64TauForce)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LbmTrtFp64)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LbmTrtFp64TauForce)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   std::string why;
@@ -91,13 +102,13 @@ int main(int argc, char** argv) {
   std::printf("\nGPU LBM, %dx%dx%d (%.1f M nodes), %s, build: %s\n", kGrid.nx, kGrid.ny, kGrid.nz, kGrid.nodes() * 1e-6,
               gpu::device_description().c_str(), gpu::build_policy().c_str());
   std::printf("timing: CUDA events, %d warm-up, median of %d repeats of %d steps\n", kWarm, kRepeats, kSteps);
-  std::printf("  %-14s %10s %8s %10s %10s %9s\n", "variant", "ms/step", "B/node", "MLUPS", "GB/s", "of copy");
-  std::printf("  %-14s %10.4f %8.0f %10s %10.1f %8.1f%%\n", "copy16", g_results["copy16"].ms_per_step,
+  std::printf("  %-16s %10s %8s %10s %10s %9s\n", "variant", "ms/step", "B/node", "MLUPS", "GB/s", "of copy");
+  std::printf("  %-16s %10.4f %8.0f %10s %10.1f %8.1f%%\n", "copy16", g_results["copy16"].ms_per_step,
               g_results["copy16"].bytes_per_node, "-", copy_gbs, 100.0);
-  for (const char* k : {"fp64", "fp64+tau", "fp64+force", "fp32-storage"}) {
+  for (const char* k : {"fp64", "fp64+tau", "fp64+force", "fp32-storage", "fp64+tau+F", "trt-fp64", "trt-fp64+tau+F"}) {
     const Result& r = g_results[k];
     const double gbs = r.bytes_per_node * kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-9;
-    std::printf("  %-14s %10.4f %8.0f %10.0f %10.1f %8.1f%%\n", k, r.ms_per_step, r.bytes_per_node,
+    std::printf("  %-16s %10.4f %8.0f %10.0f %10.1f %8.1f%%\n", k, r.ms_per_step, r.bytes_per_node,
                 kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-6, gbs, 100 * gbs / copy_gbs);
   }
   return 0;

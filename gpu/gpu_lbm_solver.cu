@@ -35,6 +35,7 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
     if (tau.size() != N_) throw std::invalid_argument("tau field size != nodes");
     tau_.upload(tau);
   }
+  void set_collision(const lbm::Collision& c) override { collision_ = c; }
   void set_no_force() override {
     force_mode_ = ForceMode::none;
     Fu_ = Vec3{};
@@ -68,18 +69,12 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
     StepParams p = params();
     p.uw_top = w.top;
     p.uw_bottom = w.bottom;
-    const dim3 block(kBlockX), grid((g_.nx + kBlockX - 1) / kBlockX, g_.ny, g_.nz);
-    if (fuse_) {
-      p.u = u_.data();
-      if (force_mode_ == ForceMode::none)
-        stream_collide<S, false, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-      else
-        stream_collide<S, true, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    } else if (force_mode_ == ForceMode::none) {
-      stream_collide<S, false><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    } else {
-      stream_collide<S, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    }
+    if (fuse_) p.u = u_.data();
+    const bool force = force_mode_ != ForceMode::none;
+    if (collision_.trt())
+      launch<true>(p, force);
+    else
+      launch<false>(p, force);
     RBC_CUDA_CHECK_LAUNCH();
     u_fresh_ = fuse_;
     const int rows = 2 * g_.nz;
@@ -139,11 +134,25 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
   }
 
  private:
+  template <bool kTrt>
+  void launch(const StepParams& p, bool force) {
+    const dim3 block(kBlockX), grid((g_.nx + kBlockX - 1) / kBlockX, g_.ny, g_.nz);
+    if (fuse_ && force)
+      stream_collide<S, true, true, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else if (fuse_)
+      stream_collide<S, false, true, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else if (force)
+      stream_collide<S, true, false, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else
+      stream_collide<S, false, false, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+  }
+
   StepParams params() const {
     StepParams p{};
     p.g = g_;
     p.tau0 = tau0_;
     p.tau = tau_.empty() ? nullptr : tau_.data();
+    p.Lambda = collision_.Lambda;
     p.F = force_mode_ == ForceMode::field ? F_.data() : nullptr;
     p.Fux = Fu_.x;
     p.Fuy = Fu_.y;
@@ -160,6 +169,7 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
   DeviceBuffer<Vec3> u_;  // packed velocity (device_velocity)
   bool fuse_ = false, u_fresh_ = false;  // u_ written by step(); u_ belongs to the current f_
   ForceMode force_mode_ = ForceMode::none;
+  lbm::Collision collision_;
   Vec3 Fu_{};
   mutable WallExchange exchange_{};
   mutable bool exchange_valid_ = false;

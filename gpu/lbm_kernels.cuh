@@ -4,7 +4,7 @@
 // differ. S is the storage type (double, or float for the FP32-storage variant).
 #include <cuda_runtime.h>
 
-#include "core/lbm/bgk_collision.hpp"
+#include "core/lbm/collision.hpp"
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/lbm/moving_wall.hpp"
@@ -16,6 +16,7 @@ struct StepParams {
   Grid g;
   double tau0;
   const double* tau;  // per-node field, or nullptr (uniform tau0)
+  double Lambda;      // TRT's magic parameter (kTrt launches)
   const double* F;    // SoA force field, or nullptr (uniform Fu)
   double Fux, Fuy, Fuz;
   double uw_top, uw_bottom;
@@ -23,10 +24,11 @@ struct StepParams {
   Vec3* u;            // packed velocity u[n] of the new populations (kMacro), as macroscopic() below
 };
 
-// Fused pull streaming (periodic x, z; moving-wall bounce-back in y) + BGK/Guo collision.
+// Fused pull streaming (periodic x, z; moving-wall bounce-back in y) + BGK or TRT collision
+// with Guo forcing (core/lbm/collision.hpp).
 // kMacro: also write u of the new populations (the macroscopic kernel's arithmetic, on the
 // values as stored), so coupled runs need no second pass over the lattice.
-template <class S, bool kForce, bool kMacro = false>
+template <class S, bool kForce, bool kMacro = false, bool kTrt = false>
 __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_old, S* __restrict__ f_new,
                                                       StepParams p) {
   using namespace d3q19;
@@ -64,9 +66,9 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
   const double tau = p.tau ? p.tau[n] : p.tau0;
   if (kForce) {
     const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
-    lbm::collide_bgk<true, double>(f, tau, Fx, Fy, Fz);
+    lbm::collide<true, kTrt, double>(f, tau, p.Lambda, Fx, Fy, Fz);
   } else {
-    lbm::collide_bgk<false, double>(f, tau, 0.0, 0.0, 0.0);
+    lbm::collide<false, kTrt, double>(f, tau, p.Lambda, 0.0, 0.0, 0.0);
   }
   RBC_UNROLL
   for (int i = 0; i < Q; ++i) f_new[i * N + n] = static_cast<S>(f[i]);

@@ -119,6 +119,8 @@ void LbmSolver::stream_collide_row(int y, int z, const WallSpeeds& walls, double
   r.Fz = Fz_row;
   r.out = f_next_.data() + row;
   r.N = N_;
+  r.trt = collision_.trt();
+  r.Lambda = collision_.Lambda;
   if (fuse_macroscopic_) {
     r.rho = rho_.data() + row;
     r.ux = u_.data() + row;

@@ -1,5 +1,5 @@
 #pragma once
-// Reference lattice-Boltzmann solver (OpenMP): D3Q19 BGK + Guo forcing, per-node tau,
+// Reference lattice-Boltzmann solver (OpenMP): D3Q19 BGK or TRT + Guo forcing, per-node tau,
 // periodic x and z, moving-wall bounce-back at y = +-H/2. Two lattices (f, f_next), pull
 // streaming: each node gathers its 19 incoming populations, then collides (core/lbm/).
 // The result does not depend on the thread count: every node is computed independently and
@@ -20,6 +20,7 @@ class LbmSolver final : public FluidSolver {
 
   void set_uniform_tau(double tau0) override;
   void set_tau_field(const std::vector<double>& tau) override;
+  void set_collision(const lbm::Collision& c) override { collision_ = c; }
   void set_no_force() override;
   void set_uniform_force(Vec3 F) override;
   void set_force_field(const std::vector<double>& F) override;
@@ -42,6 +43,7 @@ class LbmSolver final : public FluidSolver {
   std::vector<double, CacheLineAllocator<double>> f_, f_next_;  // post-collision populations, SoA
   double tau0_;
   std::vector<double> tau_;         // empty: uniform tau0_
+  lbm::Collision collision_;
   ForceMode force_mode_ = ForceMode::none;
   Vec3 F_uniform_;
   std::vector<double> F_;           // SoA force field when force_mode_ == field

@@ -4,7 +4,7 @@
 
 #include "reference/row_collision.hpp"
 
-#include "core/lbm/bgk_collision.hpp"
+#include "core/lbm/collision.hpp"
 #include "reference/simd_pack.hpp"
 
 #include <immintrin.h>
@@ -18,7 +18,7 @@ using d3q19::Q;
 
 // Nodes x..x+W-1 at a time: T = Pack4 (W = 4) for the body, T = double (W = 1) for the tail.
 // always_inline: the body must be compiled inside each target clone below.
-template <bool kForce, bool kMoments, class T>
+template <bool kForce, bool kTrt, bool kMoments, class T>
 __attribute__((always_inline)) inline void collide_nodes(const RowCollision& r, int x) {
   const T zero{};
   T f[Q];
@@ -28,7 +28,7 @@ __attribute__((always_inline)) inline void collide_nodes(const RowCollision& r, 
   const T Fx = kForce ? load_value(r.Fx + x, zero) : zero;
   const T Fy = kForce ? load_value(r.Fy + x, zero) : zero;
   const T Fz = kForce ? load_value(r.Fz + x, zero) : zero;
-  lbm::collide_bgk<kForce>(f, tau, Fx, Fy, Fz);
+  lbm::collide<kForce, kTrt>(f, tau, r.Lambda, Fx, Fy, Fz);
   RBC_UNROLL
   for (int i = 0; i < Q; ++i) store_value(r.fout + static_cast<std::size_t>(i) * r.nx + x, f[i]);
   if (kMoments) {  // the fields FluidSolver::macroscopic returns, while f* is in registers
@@ -40,11 +40,11 @@ __attribute__((always_inline)) inline void collide_nodes(const RowCollision& r, 
   }
 }
 
-template <bool kForce, bool kMoments>
+template <bool kForce, bool kTrt, bool kMoments>
 __attribute__((always_inline)) inline void collide_row_impl(const RowCollision& r) {
   int x = 0;
-  for (; x + kPackWidth <= r.nx; x += kPackWidth) collide_nodes<kForce, kMoments, Pack4>(r, x);
-  for (; x < r.nx; ++x) collide_nodes<kForce, kMoments, double>(r, x);
+  for (; x + kPackWidth <= r.nx; x += kPackWidth) collide_nodes<kForce, kTrt, kMoments, Pack4>(r, x);
+  for (; x < r.nx; ++x) collide_nodes<kForce, kTrt, kMoments, double>(r, x);
 }
 
 // Copy one collided row to the next lattice with non-temporal stores, one direction at a time,
@@ -72,16 +72,24 @@ __attribute__((target("avx"))) void stream_row(const double* src, double* dst, i
 // (RBC_FORCE_INLINE_CORE) and flatten inlines the rest.
 namespace detail {
 #define RBC_ROW_CLONES __attribute__((target_clones("arch=x86-64-v4", "default"), flatten))
-RBC_ROW_CLONES void collide_row_plain(const RowCollision& r) { collide_row_impl<false, false>(r); }
-RBC_ROW_CLONES void collide_row_forced(const RowCollision& r) { collide_row_impl<true, false>(r); }
-RBC_ROW_CLONES void collide_row_plain_moments(const RowCollision& r) { collide_row_impl<false, true>(r); }
-RBC_ROW_CLONES void collide_row_forced_moments(const RowCollision& r) { collide_row_impl<true, true>(r); }
+RBC_ROW_CLONES void collide_row_plain(const RowCollision& r) { collide_row_impl<false, false, false>(r); }
+RBC_ROW_CLONES void collide_row_forced(const RowCollision& r) { collide_row_impl<true, false, false>(r); }
+RBC_ROW_CLONES void collide_row_plain_moments(const RowCollision& r) { collide_row_impl<false, false, true>(r); }
+RBC_ROW_CLONES void collide_row_forced_moments(const RowCollision& r) { collide_row_impl<true, false, true>(r); }
+RBC_ROW_CLONES void collide_row_plain_trt(const RowCollision& r) { collide_row_impl<false, true, false>(r); }
+RBC_ROW_CLONES void collide_row_forced_trt(const RowCollision& r) { collide_row_impl<true, true, false>(r); }
+RBC_ROW_CLONES void collide_row_plain_moments_trt(const RowCollision& r) { collide_row_impl<false, true, true>(r); }
+RBC_ROW_CLONES void collide_row_forced_moments_trt(const RowCollision& r) { collide_row_impl<true, true, true>(r); }
 #undef RBC_ROW_CLONES
 }  // namespace detail
 
 void collide_row(const RowCollision& r, bool force) {
   const bool moments = r.rho != nullptr;
-  if (force)
+  if (r.trt && force)
+    moments ? detail::collide_row_forced_moments_trt(r) : detail::collide_row_forced_trt(r);
+  else if (r.trt)
+    moments ? detail::collide_row_plain_moments_trt(r) : detail::collide_row_plain_trt(r);
+  else if (force)
     moments ? detail::collide_row_forced_moments(r) : detail::collide_row_forced(r);
   else
     moments ? detail::collide_row_plain_moments(r) : detail::collide_row_plain(r);

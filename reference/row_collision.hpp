@@ -1,6 +1,6 @@
 #pragma once
 // Collision of one lattice row (nodes x = 0..nx-1 of a (y, z) row) after streaming: calls the
-// core BGK/Guo collision on packs of 4 nodes and on the tail one by one. Compiled twice
+// core BGK or TRT collision with Guo forcing on packs of 4 nodes and on the tail one by one. Compiled twice
 // (GCC target_clones: AVX-512 x86-64-v4 and baseline x86-64) and chosen at run time; both clones execute
 // the same IEEE operations in the same order (no FMA contraction), so the bits do not depend
 // on which one runs (verification/lbm/test_simd_pack.cpp).
@@ -17,6 +17,8 @@ struct RowCollision {
   double* out;                      // f_next + row offset; population i at out[i * N + x],
                                     // written from fout with whole-row non-temporal stores
   std::size_t N;                    // nodes of the lattice (SoA stride)
+  bool trt;                         // TRT (core/lbm/trt_collision.hpp) instead of BGK
+  double Lambda;                    // TRT's magic parameter
   // Optional (null: skipped): rho and u of the collided row, nx each, from
   // lbm::moments_post_collision, the function FluidSolver::macroscopic uses (same bits).
   double *rho, *ux, *uy, *uz;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lbm/collision_model.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/vec3.hpp"
 
@@ -33,6 +34,8 @@ class FluidSolver {
   // Relaxation time: a uniform tau0, or a per-node field (size nodes()).
   virtual void set_uniform_tau(double tau0) = 0;
   virtual void set_tau_field(const std::vector<double>& tau) = 0;
+  // Collision operator (default BGK); with TRT, tau is tau+ and Lambda is held fixed.
+  virtual void set_collision(const lbm::Collision& c) = 0;
   // Body force per node (Guo forcing): none, one uniform vector, or a field (SoA, 3*nodes()).
   virtual void set_no_force() = 0;
   virtual void set_uniform_force(Vec3 F) = 0;

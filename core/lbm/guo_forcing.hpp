@@ -32,3 +32,17 @@ RBC_HD_INLINE EvenOdd<T> guo_source_even_odd(int i, T k, T ux, T uy, T uz, T Fx,
 }
 
 }  // namespace rbc::lbm
+
+namespace rbc::lbm {
+
+// The same parts without the prefactor, for TRT, which weighs them with (1 - 1/(2 tau+)) and
+// (1 - 1/(2 tau-)):  even = w_i [9 (c_i.u)(c_i.F) - 3 u.F],  odd = w_i 3 (c_i.F).
+template <class T>
+RBC_HD_INLINE EvenOdd<T> guo_source_parts(int i, T ux, T uy, T uz, T Fx, T Fy, T Fz, T uF) {
+  using namespace d3q19;
+  const T cu = c_dot(i, ux, uy, uz);
+  const T cF = c_dot(i, Fx, Fy, Fz);
+  return {w(i) * (9.0 * cu * cF - 3.0 * uF), w(i) * (3.0 * cF)};
+}
+
+}  // namespace rbc::lbm

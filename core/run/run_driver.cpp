@@ -136,6 +136,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   // Time of step n in strain, t = 0 where the oscillation starts (after the pre-shear).
   const long long n_pre = u.pre_steps;
   auto strain_at = [&](long long n) { return static_cast<double>(n - n_pre) * u.gamma_dot0; };
+  solver.set_collision(u.collision);
   const Grid& g = solver.grid();
   const double lups_per_step = static_cast<double>(g.nodes());
   // What the loop carries from step to step (a checkpoint saves it; core/run/checkpoint.hpp).

@@ -10,7 +10,10 @@ namespace rbc::run {
 StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
   StagePlan p;
   const bool cells = s.has_cells(), contrast = cells && s.lambda != 1.0;
-  p.run.push_back({"collide-stream", std::string("D3Q19 BGK, pull streaming, two lattices, ") +
+  char lam[64] = "";
+  if (u.collision.trt()) std::snprintf(lam, sizeof lam, " (Lambda = %g)", u.collision.Lambda);
+  p.run.push_back({"collide-stream", std::string("D3Q19 ") + (u.collision.trt() ? "TRT" : "BGK") + lam +
+                                         ", pull streaming, two lattices, " +
                                          (contrast ? "per-node tau (viscosity contrast)" : "uniform tau0")});
   p.run.push_back({"moving-walls", std::string("half-way bounce-back, ") +
                                        (s.oscillatory() ? "oscillatory gamma_dot0 cos(2 pi f t)" : "steady")});

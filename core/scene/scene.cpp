@@ -195,6 +195,8 @@ Scene load_scene_text(const std::string& text, const std::string& source,
   sc.Lz = get<double>(root, "domain", "Lz");
   sc.Re = get<double>(root, "fluid", "Re");
   sc.tau0 = get<double>(root, "fluid", "tau0");
+  sc.collision = get<std::string>(root, "fluid", "collision");
+  sc.Lambda = get<double>(root, "fluid", "Lambda");
   sc.mode = get<std::string>(root, "shear", "mode");
   sc.f_in = get<double>(root, "shear", "f_in");
   sc.t_end = get<double>(root, "shear", "t_end");
@@ -260,7 +262,8 @@ std::string Scene::to_toml() const {
   o << "# resolved scene (every key, defaults filled in); rbcrheo run accepts this file as is\n";
   o << "name = " << q(name) << "\n";
   o << "[domain]\na0_nodes = " << a0_nodes << "\nH = " << R(H) << "\nLx = " << R(Lx) << "\nLz = " << R(Lz) << "\n";
-  o << "[fluid]\nRe = " << R(Re) << "\ntau0 = " << R(tau0) << "\n";
+  o << "[fluid]\nRe = " << R(Re) << "\ntau0 = " << R(tau0) << "\ncollision = " << q(collision)
+    << "\nLambda = " << R(Lambda) << "\n";
   o << "[shear]\nmode = " << q(mode) << "\nf_in = " << R(f_in) << "\nt_end = " << R(t_end)
     << "\nsamples_per_period = " << samples_per_period << "\nsample_interval = " << R(sample_interval) << "\npre_shear = " << R(pre_shear) << "\n";
   o << "[cells]\ncount = " << count << "\nphi = " << R(phi) << "\nplacement = " << q(placement)

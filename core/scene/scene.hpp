@@ -14,6 +14,8 @@ struct Scene {
   double H = 10, Lx = 16, Lz = 16;
   // [fluid]
   double Re = 0.2, tau0 = 1.0;
+  std::string collision = "bgk";  // "bgk" or "trt" (core/lbm/collision_model.hpp)
+  double Lambda = 3.0 / 16.0;     // TRT magic parameter
   // [shear]
   std::string mode = "oscillatory";
   double f_in = 0.1, t_end = 100;

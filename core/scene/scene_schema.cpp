@@ -39,7 +39,12 @@ std::vector<KeySpec> build() {
       // [fluid]
       real("fluid", "Re", "-", "0.2", 0, true, 100, false, "Reynolds number rho gamma_dot0 a0^2 / mu0"),
       real("fluid", "tau0", "-", "1.0", 0.505, false, 20, false,
-           "BGK relaxation time of the outer fluid (lattice units); nu0 = (tau0 - 1/2)/3"),
+           "relaxation time of the outer fluid (lattice units; tau+ with TRT); nu0 = (tau0 - 1/2)/3"),
+      text("fluid", "collision", "\"bgk\"", {"bgk", "trt"},
+           "collision operator: BGK (the paper's) or two-relaxation-time TRT (docs/method/01-lattice-boltzmann.md)"),
+      real("fluid", "Lambda", "-", "0.1875", 0, true, 100, false,
+           "TRT magic parameter (tau+ - 1/2)(tau- - 1/2), held fixed under viscosity contrast; 3/16 puts bounce-back "
+           "walls half-way at every tau (trt only)"),
       // [shear]
       text("shear", "mode", "\"oscillatory\"", {"oscillatory", "steady"},
            "wall motion: gamma_dot(t) = gamma_dot0 cos(2 pi f t), or constant gamma_dot0"),

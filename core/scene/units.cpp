@@ -1,11 +1,13 @@
 #include "core/scene/units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
+#include "core/lbm/trt_collision.hpp"
 #include "core/membrane/mesh_quality.hpp"
 
 namespace rbc {
@@ -37,6 +39,8 @@ LatticeUnits derive_units(const scene::Scene& s) {
   u.nu0 = (s.tau0 - 0.5) / 3.0;
   u.mu0 = u.nu0;
   u.tau1 = 0.5 + s.lambda * (s.tau0 - 0.5);
+  u.collision.model = s.collision == "trt" ? lbm::CollisionModel::trt : lbm::CollisionModel::bgk;
+  u.collision.Lambda = s.Lambda;
   u.gamma_dot0 = s.Re * u.nu0 / (double(u.a0) * u.a0);
   u.U_wall = u.gamma_dot0 * u.grid.ny / 2.0;
   u.Ma_wall = u.U_wall * std::sqrt(3.0);
@@ -69,6 +73,15 @@ LatticeUnits derive_units(const scene::Scene& s) {
     o << "scene key cells.lambda = " << s.lambda << ": inner relaxation time tau1 = " << u.tau1 << " < " << kMinTau
       << " (unstable); allowed lambda >= " << (kMinTau - 0.5) / (s.tau0 - 0.5) << " at tau0 = " << s.tau0;
     throw InputError(o.str());
+  }
+  if (u.collision.trt()) {  // tau- = 1/2 + Lambda/(tau+ - 1/2) is smallest where tau+ is largest
+    const double tau_max = s.has_cells() ? std::max(u.tau0, u.tau1) : u.tau0;
+    const double tm = lbm::trt_tau_minus(tau_max, s.Lambda);
+    if (tm < kMinTau) {
+      o << "scene key fluid.Lambda = " << s.Lambda << ": TRT tau- = " << tm << " < " << kMinTau << " at tau+ = " << tau_max
+        << " (unstable); allowed Lambda >= " << (kMinTau - 0.5) * (tau_max - 0.5);
+      throw InputError(o.str());
+    }
   }
   if (u.Ma_wall > kMaxWallMach) {
     o << "wall Mach number " << u.Ma_wall << " exceeds " << kMaxWallMach
@@ -164,8 +177,13 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
                 u.grid.nz, u.grid.nodes());
   o << line;
   row("a0 [nodes]", u.a0, "lattice nodes per cell radius");
-  row("tau0 (outside)", u.tau0, "BGK relaxation time, outer fluid");
+  row("tau0 (outside)", u.tau0, u.collision.trt() ? "TRT tau+, outer fluid" : "BGK relaxation time, outer fluid");
   row("tau1 (inside)", u.tau1, s.has_cells() ? "inner fluid, 1/2 + lambda (tau0 - 1/2)" : "(no cells: unused)");
+  if (u.collision.trt()) {
+    row("TRT Lambda", u.collision.Lambda, "(tau+ - 1/2)(tau- - 1/2), fixed");
+    row("tau- (outside)", lbm::trt_tau_minus(u.tau0, u.collision.Lambda), "1/2 + Lambda/(tau0 - 1/2)");
+    if (s.has_cells()) row("tau- (inside)", lbm::trt_tau_minus(u.tau1, u.collision.Lambda), "1/2 + Lambda/(tau1 - 1/2)");
+  }
   row("nu0 [dx^2/dt]", u.nu0, "(tau0 - 1/2)/3");
   row("gamma_dot0 [1/dt]", u.gamma_dot0, "Re nu0 / a0^2");
   row("U_wall [dx/dt]", u.U_wall, "gamma_dot0 H/2");

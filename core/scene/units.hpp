@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lbm/collision_model.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/scene/scene.hpp"
 
@@ -21,6 +22,7 @@ struct LatticeUnits {
   int a0;                  // lattice nodes per radius
   double tau0, nu0, mu0;   // outer fluid
   double tau1;             // inner fluid (viscosity contrast)
+  lbm::Collision collision;  // BGK or TRT (fluid.collision, fluid.Lambda)
   double gamma_dot0;       // shear-rate amplitude per step
   double U_wall, Ma_wall;  // wall speed amplitude and its Mach number
   double f;                // oscillation frequency, cycles per step (0 for steady)

@@ -1,5 +1,5 @@
 // Whole coupled runs on both backends: the single-capsule Taylor-deformation
-// scene and a single-RBC SAOS scene (viscosity contrast, bending, oscillating walls) through the
+// scene and a single-RBC SAOS scene (viscosity contrast, bending, oscillating walls; BGK and TRT) through the
 // run contract, at least 2,000 steps each, with each of the three GPU spreadings (gpu.spreading:
 // all add in fixed point). Verification build: timeseries.csv and phi_y.csv identical byte for byte to the
 // reference's. Fast build: the largest relative difference of taylor_D and mu_sp is printed and
@@ -170,6 +170,12 @@ TEST(GpuCoupled, CapsuleTaylorSceneTimeSeriesAgree) {
 TEST(GpuCoupled, RbcSaosSceneTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   compare_runs(kRbc, "rbc_saos", kRbcLong);
+}
+
+// TRT (fluid.collision = "trt") with the RBC's viscosity contrast: tau+ per node, Lambda fixed.
+TEST(GpuCoupled, RbcSaosSceneWithTrtTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  compare_runs(kRbc, "rbc_saos_trt", kRbcLong + std::vector<std::string>{"fluid.collision=trt"});
 }
 
 TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {

@@ -60,12 +60,14 @@ void expect_agree(const test::Deviation& d, const std::string& what) {
 TEST(GpuLbm, OneStepEveryVariantAwkwardSizes) {
   RBC_REQUIRE_GPU();
   const Grid sizes[] = {{17, 11, 13}, {5, 7, 3}, {33, 9, 2}, {1, 4, 1}, {130, 3, 2}, {129, 2, 3}};
+  for (bool trt : {false, true})
   for (const Grid& g : sizes)
     for (Variant v : {Variant::plain, Variant::tau_field, Variant::uniform_force, Variant::force_field}) {
       reference::LbmSolver ref(g, 0.9);
       auto gpu = gpu::make_lbm_solver(g, 0.9);
       const auto f0 = test::random_state(g, 17u + g.nx);
       for (FluidSolver* s : {static_cast<FluidSolver*>(&ref), gpu.get()}) {
+        if (trt) s->set_collision({lbm::CollisionModel::trt, 3.0 / 16.0});
         s->set_populations(f0);
         configure(*s, v, g, 3);
         s->step({0.013, -0.007});
@@ -73,8 +75,8 @@ TEST(GpuLbm, OneStepEveryVariantAwkwardSizes) {
       std::vector<double> a, b, ra, ua, rb, ub;
       gpu->get_populations(a);
       ref.get_populations(b);
-      const std::string what = std::to_string(g.nx) + "x" + std::to_string(g.ny) + "x" + std::to_string(g.nz) +
-                               " " + name(v);
+      const std::string what = std::string(trt ? "TRT " : "BGK ") + std::to_string(g.nx) + "x" +
+                               std::to_string(g.ny) + "x" + std::to_string(g.nz) + " " + name(v);
       expect_agree(test::compare(a, b), what + " populations");
       gpu->macroscopic(ra, ua);
       ref.macroscopic(rb, ub);
@@ -88,14 +90,17 @@ TEST(GpuLbm, OneStepEveryVariantAwkwardSizes) {
 }
 
 // 1,000 steps of an oscillatory scene with a non-uniform tau field, compared after
-// every step (populations and the wall exchange).
+// every step (populations and the wall exchange); BGK, then TRT (Lambda held fixed over the field).
 TEST(GpuLbm, ThousandOscillatoryStepsWithTauFieldStepByStep) {
   RBC_REQUIRE_GPU();
+  for (bool trt : {false, true}) {
+  SCOPED_TRACE(trt ? "TRT" : "BGK");
   const Grid g{17, 11, 13};
   reference::LbmSolver ref(g, 1.0);
   auto gpu = gpu::make_lbm_solver(g, 1.0);
   const auto f0 = test::random_state(g, 99);
   for (FluidSolver* s : {static_cast<FluidSolver*>(&ref), gpu.get()}) {
+    if (trt) s->set_collision({lbm::CollisionModel::trt, 3.0 / 16.0});
     s->set_populations(f0);
     configure(*s, Variant::tau_field, g, 5);
   }
@@ -118,9 +123,10 @@ TEST(GpuLbm, ThousandOscillatoryStepsWithTauFieldStepByStep) {
       ASSERT_EQ(ea.bottom.z, eb.bottom.z) << "step " << n;
     }
   }
-  std::printf("  [%s] 1000 steps 17x11x13, tau field, oscillatory walls: max %llu ULP, max rel %.3e\n",
-              gpu::build_policy().c_str(), static_cast<unsigned long long>(worst), worst_rel);
+  std::printf("  [%s] 1000 steps 17x11x13, %s, tau field, oscillatory walls: max %llu ULP, max rel %.3e\n",
+              gpu::build_policy().c_str(), trt ? "TRT" : "BGK", static_cast<unsigned long long>(worst), worst_rel);
   if (!kExact) EXPECT_LE(worst_rel, kFastRelTol);
+  }
 }
 
 // FP32 storage (FP64 arithmetic) is a throughput variant, not an oracle: its deviation from

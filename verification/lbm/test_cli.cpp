@@ -189,6 +189,35 @@ TEST(Cli, SummaryFieldsAreDocumented) {
   }
 }
 
+// fluid.collision = "trt" (docs/method/01-lattice-boltzmann.md, section 1.5): info prints tau- and
+// the operator, info --json names it with Lambda and tau-, and a Lambda that drives tau- below the
+// stable 0.505 at the largest tau+ is refused naming the key and its lower bound.
+TEST(Cli, TrtIsChosenByTheSceneAndRefusedWhereUnstable) {
+  std::string out;
+  ASSERT_EQ(run("info default --set fluid.collision=trt", &out), 0) << out;
+  EXPECT_NE(out.find("TRT Lambda"), std::string::npos) << out;
+  // tau1 = 1/2 + 5 (1 - 1/2) = 3, tau- = 1/2 + (3/16)/(5/2) = 0.575.
+  EXPECT_NE(out.find("0.575"), std::string::npos) << out;
+  ASSERT_EQ(run("info default --set fluid.collision=trt --set fluid.Lambda=0.25 --json", &out), 0) << out;
+  for (const char* k : {"\"collision\":\"trt\"", "\"Lambda\":0.25", "\"tau0_minus\":1", "\"tau1_minus\":0.59999"})
+    EXPECT_NE(out.find(k), std::string::npos) << k << " in " << out;
+  ASSERT_EQ(run("info default --json", &out), 0) << out;
+  EXPECT_NE(out.find("\"collision\":\"bgk\""), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"Lambda\""), std::string::npos) << out;
+  // At tau1 = 3, Lambda = 0.01 gives tau- = 0.504: refused, the bound is (0.505 - 0.5)(3 - 0.5) = 0.0125.
+  EXPECT_EQ(run("info default --set fluid.collision=trt --set fluid.Lambda=0.01", &out), 2);
+  EXPECT_NE(out.find("fluid.Lambda = 0.01"), std::string::npos) << out;
+  EXPECT_NE(out.find("allowed Lambda >= 0.0125"), std::string::npos) << out;
+  // The run names the operator among its stages, and scene.toml keeps the choice.
+  const fs::path dir = fs::temp_directory_path() / "rbcrheo_cli_trt";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("run default --set fluid.collision=trt --set cells.count=0 --set shear.t_end=0.5 --set output.vtk=false "
+                "--quiet --out " + dir.string(), &out), 0) << out;
+  EXPECT_NE(out.find("collide-stream: D3Q19 TRT (Lambda = 0.1875)"), std::string::npos) << out;
+  EXPECT_NE(slurp(dir / "scene.toml").find("collision = \"trt\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
 // `rbcrheo info --json`: one object with the lattice block of summary.json, the cells (2 RBCs at
 // phi = 0.1 in the default 3 x 4 x 3 a0 box: round(0.1 x 36 / 1.5625), decision 45), the stages; a bad scene still exits 2 with the message on stderr.
 TEST(Cli, InfoJson) {

@@ -30,9 +30,13 @@ Totals totals(const std::vector<double>& f, const Grid& g) {
 // Streaming conserves mass and momentum except through the wall links, whose momentum the
 // exchange reports; the Guo collision adds exactly F per node to the raw momentum
 // (sum c f* = sum c f + F). So P*(n+1) = P*(n) + exchange + N F, mass unchanged.
+// The same holds for TRT: its odd relaxation and source add F/(2 tau-) + F - F/(2 tau-) = F.
 TEST(LbmConservation, MassAndMomentumBudgetPerStep) {
+  for (bool trt : {false, true}) {
+  SCOPED_TRACE(trt ? "TRT" : "BGK");
   const Grid g{7, 9, 5};
   reference::LbmSolver s(g, 0.8);
+  if (trt) s.set_collision({lbm::CollisionModel::trt, 0.1});
   s.set_populations(test::random_state(g, 11));
   const Vec3 F{1e-5, -2e-5, 3e-5};
   s.set_uniform_force(F);
@@ -51,6 +55,7 @@ TEST(LbmConservation, MassAndMomentumBudgetPerStep) {
     EXPECT_NEAR(b.py - a.py, e.top.y + e.bottom.y + Nn * F.y, 1e-12);
     EXPECT_NEAR(b.pz - a.pz, e.top.z + e.bottom.z + Nn * F.z, 1e-12);
   }
+  }
 }
 
 TEST(LbmConservation, ClosedBoxWithoutForceKeepsMassExactly) {
@@ -68,6 +73,8 @@ TEST(LbmConservation, ClosedBoxWithoutForceKeepsMassExactly) {
 // principle 3, docs/decisions.md: every node is computed independently and sums run in fixed order, so
 // 1 and 2 threads give the same bits, with a non-uniform tau field and a force field.
 TEST(LbmDeterminism, BitwiseIndependentOfThreadCount) {
+  for (bool trt : {false, true}) {
+  SCOPED_TRACE(trt ? "TRT" : "BGK");
   const Grid g{17, 11, 13};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(0.6, 1.4), V(-1e-4, 1e-4);
@@ -79,6 +86,7 @@ TEST(LbmDeterminism, BitwiseIndependentOfThreadCount) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     reference::LbmSolver s(g);
+    if (trt) s.set_collision({lbm::CollisionModel::trt, 3.0 / 16.0});
     s.set_populations(test::random_state(g, 9));
     s.set_tau_field(tau);
     s.set_force_field(F);
@@ -94,4 +102,5 @@ TEST(LbmDeterminism, BitwiseIndependentOfThreadCount) {
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(e1.top.z, e2.top.z);
   EXPECT_EQ(e1.bottom.z, e2.bottom.z);
+}
 }

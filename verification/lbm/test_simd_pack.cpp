@@ -6,7 +6,7 @@
 #include <cstring>
 #include <random>
 
-#include "core/lbm/bgk_collision.hpp"
+#include "core/lbm/collision.hpp"
 #include "reference/row_collision.hpp"
 #include "reference/simd_pack.hpp"
 
@@ -32,9 +32,17 @@ TEST(LbmSimdPack, PackedCollisionEqualsScalarBitForBit) {
       taup[l] = tau[l];
       for (int a = 0; a < 3; ++a) Fp[a][l] = F[a][l];
     }
-    lbm::collide_bgk<true>(fp, taup, Fp[0], Fp[1], Fp[2]);
+    const bool trt = trial % 2 == 1;  // odd trials: TRT at Lambda = 3/16
+    const double Lambda = 3.0 / 16.0;
+    if (trt)
+      lbm::collide<true, true>(fp, taup, Lambda, Fp[0], Fp[1], Fp[2]);
+    else
+      lbm::collide<true, false>(fp, taup, Lambda, Fp[0], Fp[1], Fp[2]);
     for (int l = 0; l < 4; ++l) {
-      lbm::collide_bgk<true, double>(f[l], tau[l], F[0][l], F[1][l], F[2][l]);
+      if (trt)
+        lbm::collide<true, true, double>(f[l], tau[l], Lambda, F[0][l], F[1][l], F[2][l]);
+      else
+        lbm::collide<true, false, double>(f[l], tau[l], Lambda, F[0][l], F[1][l], F[2][l]);
       for (int i = 0; i < d3q19::Q; ++i) {
         const double a = fp[i][l], b = f[l][i];
         EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "lane " << l << " i " << i;
@@ -43,8 +51,8 @@ TEST(LbmSimdPack, PackedCollisionEqualsScalarBitForBit) {
   }
 }
 
-// The row collision as the solver calls it (both target clones, packs and scalar tail, with
-// and without force and fused moments) equals the scalar core calls node by node, bit for bit.
+// The row collision as the solver calls it (both target clones, packs and scalar tail, BGK and
+// TRT, with and without force and fused moments) equals the scalar core calls node by node, bit for bit.
 // This is the test that catches a pack crossing a call between code built for different
 // targets (core/platform.hpp, RBC_FORCE_INLINE_CORE): that gives garbage, not a rounding change.
 TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
@@ -52,6 +60,7 @@ TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
   std::uniform_real_distribution<double> U(0.0, 0.1), T(0.51, 3.0), G(-1e-3, 1e-3);
   const int nx = 11;  // two packs and a tail of 3
   const std::size_t N = 2 * nx;
+  for (int trt = 0; trt < 2; ++trt)
   for (int force = 0; force < 2; ++force)
     for (int moments = 0; moments < 2; ++moments) {
       std::vector<double> fin(d3q19::Q * nx), tau(nx), F(3 * nx), fout(d3q19::Q * nx), out(d3q19::Q * N, -1.0);
@@ -69,6 +78,8 @@ TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
       r.Fz = F.data() + 2 * nx;
       r.out = out.data() + 3;  // unaligned start: exercises the scalar store path as well
       r.N = N;
+      r.trt = trt == 1;
+      r.Lambda = 0.1;  // TRT: tau- = 1/2 + 0.1/(tau - 1/2), away from BGK's tau- = tau
       if (moments) {
         r.rho = m.data();
         r.ux = m.data() + nx;
@@ -80,12 +91,16 @@ TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
         double f[d3q19::Q];
         for (int i = 0; i < d3q19::Q; ++i) f[i] = fin[i * nx + x];
         const double Fx = F[x], Fy = F[nx + x], Fz = F[2 * nx + x];
-        if (force)
+        if (trt && force)
+          lbm::collide<true, true, double>(f, tau[x], r.Lambda, Fx, Fy, Fz);
+        else if (trt)
+          lbm::collide<false, true, double>(f, tau[x], r.Lambda, 0.0, 0.0, 0.0);
+        else if (force)
           lbm::collide_bgk<true, double>(f, tau[x], Fx, Fy, Fz);
         else
           lbm::collide_bgk<false, double>(f, tau[x], 0.0, 0.0, 0.0);
         for (int i = 0; i < d3q19::Q; ++i)
-          ASSERT_EQ(out[3 + i * N + x], f[i]) << "force " << force << " x " << x << " i " << i;
+          ASSERT_EQ(out[3 + i * N + x], f[i]) << "trt " << trt << " force " << force << " x " << x << " i " << i;
         if (moments) {
           const auto mm = lbm::moments_post_collision<double>(f, Fx, Fy, Fz);
           ASSERT_EQ(m[x], mm.rho) << "x " << x;
