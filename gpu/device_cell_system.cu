@@ -17,6 +17,7 @@
 #include "gpu/gpu_tiled_spreading.hpp"
 #include "gpu/stage_clock.cuh"
 #include "core/ibm/marker_check.hpp"
+#include "core/ibm/wall_force.hpp"
 #include "core/io/binary_io.hpp"
 #include "reference/cell_observables.hpp"
 #include "reference/cell_system.hpp"
@@ -50,6 +51,14 @@ __global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restr
   if (threadIdx.x == 0) atomicMax(most, static_cast<unsigned long long>(__double_as_longlong(s[0])));
 }
 
+// Each marker's direct force on the walls (core/ibm/wall_force.hpp); summed on the host in
+// ascending marker order, as the reference sums.
+__global__ void marker_wall_forces(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, int ny,
+                                   ibm::WallSpreading rule, ibm::MarkerWallForce* __restrict__ out) {
+  const int m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m < M) out[m] = ibm::marker_wall_force(X[m], F[m], ny, rule);
+}
+
 // Smallest index of a marker outside the channel (ibm::marker_in_channel); *first starts above M.
 __global__ void first_marker_outside(const Vec3* __restrict__ X, int M, int ny, int* __restrict__ first) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
@@ -77,6 +86,8 @@ struct DeviceCellSystem::Impl {
   GpuObservables observables;
   int nc, M;
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
+  ibm::WallSpreading rule;
+  DeviceBuffer<ibm::MarkerWallForce> wall;  // per marker, of the last spread (adjoint rule)
   DeviceBuffer<unsigned long long> moved;  // max_displacement
   DeviceBuffer<int> first_outside;
   double updates = 0;
@@ -94,8 +105,11 @@ struct DeviceCellSystem::Impl {
         bound(s.indicator_bound), volume_constraint(s.volume_constraint),
         integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
         membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh), observables(c.reference),
-        nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())) {
+        nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())),
+        rule(ibm::wall_spreading_of(s.wall_spreading)) {
     reference::check_markers_in_channel(g, c.X);
+    ibm.set_wall_spreading(rule);
+    wall.resize(M);
     X.upload(c.X);
     X_ind.upload(c.X);
     x_a0.resize(M), f.resize(M), F.resize(M), v.resize(M);
@@ -124,6 +138,7 @@ struct DeviceCellSystem::Impl {
   // A tiled spreader with the benchmark switches set.
   std::unique_ptr<GpuTiledSpreader> make_tiled() const {
     auto t = std::make_unique<GpuTiledSpreader>(g);
+    t->set_wall_spreading(rule);
     t->set_shared_accumulator(accumulator);
     t->set_scatter_mapping(mapping);
     t->set_tile_edge(tile_edge);
@@ -188,6 +203,10 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
     d.ibm.spread_atomic(d.X.data(), d.F.data(), d.M, field, clear);
   else
     d.ibm.spread(d.X.data(), d.F.data(), d.M, field, clear);
+  if (d.rule == ibm::WallSpreading::adjoint && d.M > 0) {
+    marker_wall_forces<<<blocks(d.M), kBlock>>>(d.X.data(), d.F.data(), d.M, d.g.ny, d.rule, d.wall.data());
+    RBC_CUDA_CHECK_LAUNCH();
+  }
   d.clock.end(kSpreading);
   d.timed_steps += d.clock.on;
 }
@@ -281,6 +300,13 @@ run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpe
   d.membrane.element_diagnostics(d.x_a0.data(), d.nc);
   const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
   return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
+}
+
+WallExchange DeviceCellSystem::wall_force() const {
+  if (d_->rule != ibm::WallSpreading::adjoint || !d_->spread || d_->M == 0) return WallExchange{};
+  std::vector<ibm::MarkerWallForce> h;
+  d_->wall.download(h);  // at sample steps only
+  return ibm::sum_wall_forces(h);
 }
 
 void DeviceCellSystem::set_atomic_spreading(bool on) {

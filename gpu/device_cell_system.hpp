@@ -46,6 +46,7 @@ class DeviceCellSystem final : public run::CellStages {
   void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
   bool update_viscosity(FluidSolver& fluid) override;
   run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
+  WallExchange wall_force() const override;  // downloads the per-marker forces (synchronises)
   bool has_viscosity_contrast() const override;
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override;

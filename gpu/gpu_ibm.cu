@@ -60,6 +60,7 @@ struct GpuImmersedBoundary::Impl {
   Record record = Record::none;
   unsigned record_blocks = 0;  // launch bound of the clear kernel for that record
   int record_M = 0;            // atomic record: markers in prev_X
+  ibm::WallSpreading rule = ibm::WallSpreading::adjoint;  // the ghost rows' sign (core/ibm/marker_stencil.hpp)
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
@@ -84,7 +85,7 @@ struct GpuImmersedBoundary::Impl {
       k::zero_nodes<<<record_blocks, k::kRunBlock>>>(node.data(), T.data(), N, d_field);
       RBC_CUDA_CHECK_LAUNCH();
     } else if (record == Record::atomic && record_M > 0) {
-      k::for_each_slot<<<blocks(record_M, k::kSlotMarkers), k::kSlotBlock>>>(prev_X.data(), record_M, g,
+      k::for_each_slot<<<blocks(record_M, k::kSlotMarkers), k::kSlotBlock>>>(prev_X.data(), record_M, g, rule,
                                                                              k::ZeroStencilNode{d_field, N});
       RBC_CUDA_CHECK_LAUNCH();
     }
@@ -147,7 +148,7 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   // 1. the fixed-point scale; contributions, slot order
   s.clock.begin(1);
   s.scale.compute(d_X, d_F, Mi);
-  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_,
+  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_, s.rule,
                                                                    k::WriteContribution{s.key.data(), s.D.data()});
   RBC_CUDA_CHECK_LAUNCH();
 
@@ -201,11 +202,13 @@ void GpuImmersedBoundary::spread_atomic(const Vec3* d_X, const Vec3* d_F, int M,
   }
   s.scale.compute(d_X, d_F, Mi);
   const unsigned nb = blocks(Mi, k::kSlotMarkers);
-  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, k::AtomicSpread{d_F, s.acc.data(), N, s.scale.device()});
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, k::AtomicSpread{d_F, s.acc.data(), N, s.scale.device()});
   RBC_CUDA_CHECK_LAUNCH();
-  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, k::FixedToField{s.acc.data(), d_field, N, s.scale.device()});
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, k::FixedToField{s.acc.data(), d_field, N, s.scale.device()});
   RBC_CUDA_CHECK_LAUNCH();
 }
+
+void GpuImmersedBoundary::set_wall_spreading(ibm::WallSpreading rule) { d_->rule = rule; }
 
 void GpuImmersedBoundary::set_phase_timing(bool on) {
   d_->clock.clear();

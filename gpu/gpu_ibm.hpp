@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/ibm/marker_stencil.hpp"
 #include "core/ibm/node_update.hpp"
 #include "core/lbm/fluid_solver.hpp"
 #include "core/lbm/grid.hpp"
@@ -41,6 +42,8 @@ class GpuImmersedBoundary {
   GpuImmersedBoundary& operator=(const GpuImmersedBoundary&) = delete;
 
   const Grid& grid() const { return g_; }
+  // How spreading treats stencil rows beyond a wall (default adjoint; core/ibm/marker_stencil.hpp).
+  void set_wall_spreading(ibm::WallSpreading rule);
 
   // ---- device-pointer API -----------------------------------------------------------------
   // d_u: packed velocity u[n] (DeviceFluid::device_velocity). d_v[m] = interpolated velocity at

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/ibm/fixed_point_force.hpp"
+#include "core/ibm/marker_stencil.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/vec3.hpp"
 
@@ -56,6 +57,8 @@ class GpuTiledSpreader {
   void set_phase_timing(bool on);
   std::vector<Phase> phase_times() const;
 
+  // How spreading treats stencil rows beyond a wall (default adjoint; core/ibm/marker_stencil.hpp).
+  void set_wall_spreading(ibm::WallSpreading rule);
   void set_shared_accumulator(SharedAccumulator a);
   // How a tile's work is laid over its threads (a benchmark switch; the same bits).
   void set_scatter_mapping(TileScatterMapping m);

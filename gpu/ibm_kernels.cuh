@@ -48,19 +48,20 @@ advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double
 
 // ---- per-slot kernels: thread (m, k) handles stencil entry k of marker m --------------------
 
-// The block's kSlotMarkers stencils are built once (marker_stencil, 4 threads) into shared
-// memory; then each of the 64 threads of a marker takes its entry k (stencil_node, with the
-// wall mirror rule) and hands (m, slot = 64 m + k, entry) to op. Consecutive threads write
+// The block's kSlotMarkers stencils are built once (spreading_stencil with the wall rule, 4
+// threads) into shared memory; then each of the 64 threads of a marker takes its entry k
+// (stencil_node: the mirror row) and hands (m, slot = 64 m + k, entry) to op. Consecutive threads write
 // consecutive slots (coalesced).
 template <class Op>
-__global__ void __launch_bounds__(kSlotBlock) for_each_slot(const Vec3* __restrict__ X, int M, Grid g, Op op) {
+__global__ void __launch_bounds__(kSlotBlock) for_each_slot(const Vec3* __restrict__ X, int M, Grid g,
+                                                            ibm::WallSpreading rule, Op op) {
   static_assert(sizeof(ibm::MarkerStencil) % sizeof(double) == 0 && alignof(ibm::MarkerStencil) <= alignof(double),
                 "MarkerStencil must fit shared storage of doubles");
   __shared__ double raw[kSlotMarkers * sizeof(ibm::MarkerStencil) / sizeof(double)];
   ibm::MarkerStencil* st = reinterpret_cast<ibm::MarkerStencil*>(raw);
   const int first = blockIdx.x * kSlotMarkers;
   if (threadIdx.x < kSlotMarkers && first + static_cast<int>(threadIdx.x) < M)
-    st[threadIdx.x] = ibm::marker_stencil(X[first + threadIdx.x]);
+    st[threadIdx.x] = ibm::spreading_stencil(X[first + threadIdx.x], g.ny, rule);
   __syncthreads();
   const int local = threadIdx.x / ibm::kStencilNodes, k = threadIdx.x % ibm::kStencilNodes;
   const int m = first + local;

@@ -39,6 +39,7 @@ class CellSystem final : public run::CellStages {
   void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
   bool update_viscosity(FluidSolver& fluid) override;
   run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
+  WallExchange wall_force() const override { return wall_force_; }
   bool has_viscosity_contrast() const override { return lambda_ != 1.0; }
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override { return indicator_updates_; }
@@ -68,6 +69,7 @@ class CellSystem final : public run::CellStages {
   std::vector<Vec3> x_a0_, f_, F_;        // a0 units; forces [Gs a0] and lattice
   std::vector<double> rho_, u_, field_, tau_;  // the fluid's fields as this backend sees them
   double indicator_updates_ = 0;
+  WallExchange wall_force_{};  // the last spread's direct force on the walls (core/ibm/wall_force.hpp)
 };
 
 }  // namespace rbc::reference

@@ -13,7 +13,7 @@
 
 namespace rbc::reference {
 
-ForceSpreader::ForceSpreader(const Grid& g) : g_(g) {}
+ForceSpreader::ForceSpreader(const Grid& g, ibm::WallSpreading rule) : g_(g), rule_(rule) {}
 
 // The fixed-point scale (core/ibm/fixed_point_force.hpp): Fmax over the markers' components and
 // the most markers in one bin (core/ibm/marker_bins.hpp; bin_[m] from step 1). Maxima and
@@ -53,14 +53,14 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
       for (int a = 0; a < 3; ++a) field[a * N + touched_[r]] = 0.0;
   }
 
-  // 1. Contributions, 64 per marker (mirror rule applied by stencil_node), in slot order, and
+  // 1. Contributions, 64 per marker (the wall rule's ghost sign in the stencil), in slot order, and
   //    each marker's bin for the fixed-point scale.
   c_.resize(static_cast<std::size_t>(K) * M);
   D_.resize(c_.size());
   bin_.resize(M);
 #pragma omp parallel for schedule(static)
   for (long m = 0; m < M; ++m) {
-    const ibm::MarkerStencil st = ibm::marker_stencil(X[m]);
+    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_);
     bin_[m] = ibm::stencil_bin(st, g_);
     const ibm::StencilRows rw = ibm::stencil_rows(st, g_);  // = stencil_node, entry by entry
     std::size_t slot = static_cast<std::size_t>(K) * m;
@@ -115,9 +115,9 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
 }
 
 void spread_forces(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                   std::vector<double>& field) {
+                   std::vector<double>& field, ibm::WallSpreading rule) {
   field.assign(3 * g.nodes(), 0.0);
-  ForceSpreader(g).spread(X, F, field, ForceSpreader::Clear::all);
+  ForceSpreader(g, rule).spread(X, F, field, ForceSpreader::Clear::all);
 }
 
 }  // namespace rbc::reference

@@ -4,7 +4,8 @@
 // written as a GATHER whose sums are in 64-bit fixed point (core/ibm/fixed_point_force.hpp,
 // decision 38), so the field is bitwise independent of the thread count and of any order:
 //   1. every marker lists its 64 stencil contributions (fluid node, marker m, slot k, D),
-//      a ghost row's contribution going to its mirror row (core/ibm/marker_stencil.hpp);
+//      a ghost row's contribution going to its mirror row with the sign of the wall rule
+//      (core/ibm/marker_stencil.hpp: spreading_stencil);
 //      then the scale 2^-e of the fixed point, from max |F| and the most markers in one bin;
 //   2. the contributions are grouped by node (a counting sort over the touched nodes);
 //   3. each touched node adds its contributions, each rounded to a multiple of 2^-e, as
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "core/ibm/fixed_point_force.hpp"
+#include "core/ibm/marker_stencil.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/vec3.hpp"
 
@@ -30,7 +32,8 @@ class ForceSpreader {
   // always clears all).
   enum class Clear { all, touched };
 
-  explicit ForceSpreader(const Grid& g);
+  explicit ForceSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
+  ibm::WallSpreading wall_rule() const { return rule_; }
 
   // field: 3 * g.nodes() doubles, SoA (field[a * nodes + n]). F.size() must equal X.size().
   // Throws as check_markers_in_channel (ibm_interpolation.hpp).
@@ -51,6 +54,7 @@ class ForceSpreader {
   };
   ibm::FixedScale scale_of(const std::vector<Vec3>& F);
   Grid g_;
+  ibm::WallSpreading rule_;
   ibm::FixedScale scale_;
   std::vector<int> bin_markers_;     // per marker bin: markers in it (zero between calls)
   std::vector<std::size_t> bin_;     // per marker: its bin
@@ -66,6 +70,6 @@ class ForceSpreader {
 
 // One-shot convenience: field = spread of F at X (whole field cleared first).
 void spread_forces(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                   std::vector<double>& field);
+                   std::vector<double>& field, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
 
 }  // namespace rbc::reference

@@ -30,7 +30,7 @@ except ImportError:  # Python < 3.11: the resolved scene.toml is flat "key = val
     tomllib = None
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "tau0", "backend", "t_end", "steps",
+FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "tau0", "collision", "backend", "t_end", "steps",
           "wall_seconds", "phi", "taylor_D", "drift", "theta_over_pi", "a_max", "mu_sp",
           "mu_sp_over_phi", "N1", "N2"]
 
@@ -115,7 +115,8 @@ def run_case(exe, tag, sets, backend="reference", runs=None):
     return {
         "tag": tag, "law": cells.get("law"), "C": cells.get("C"), "Ca0": cells.get("Ca0"),
         "lambda": cells.get("lambda"), "a0_nodes": a0, "mesh_level": cells.get("mesh_level"),
-        "Re": sc.get("fluid", {}).get("Re"), "tau0": sc.get("fluid", {}).get("tau0"), "backend": j["backend"], "t_end": t_end, "steps": j["steps"],
+        "Re": sc.get("fluid", {}).get("Re"), "tau0": sc.get("fluid", {}).get("tau0"),
+        "collision": sc.get("fluid", {}).get("collision", "bgk"), "backend": j["backend"], "t_end": t_end, "steps": j["steps"],
         "wall_seconds": round(j["wall_seconds"], 1), "phi": f"{phi:.6g}",
         "taylor_D": f"{D:.6f}", "drift": f"{D - D_prev:.2e}",
         "theta_over_pi": f"{window_mean(rows, 'theta', t_end - 1, t_end) / math.pi:.5f}",

@@ -9,8 +9,8 @@
 //  - y is wall-bounded, walls at Y = 0 and Y = ny (half a node beyond rows 0 and ny-1). A
 //    stencil row beyond a wall is a ghost row; its mirror row inside the fluid is
 //    -1 - y (bottom) or 2 ny - 1 - y (top). Interpolation uses the ghost value
-//    2 u_wall - u(mirror) (interpolate_velocity.hpp); spreading adds the ghost's force to the
-//    mirror node. Valid (single reflection) for rows in [-ny, 2 ny); the reference rejects
+//    2 u_wall - u(mirror) (interpolate_velocity.hpp); spreading is its transpose
+//    (spreading_stencil, wall_share below), or the older mirror rule. Valid (single reflection) for rows in [-ny, 2 ny); the reference rejects
 //    markers with |Y - ny/2| > ny/2 + 1, and the final clamp only keeps a device kernel
 //    in bounds should such a marker reach it.
 #include <cstddef>
@@ -48,6 +48,44 @@ struct MarkerStencil {
 
 RBC_HD_INLINE MarkerStencil marker_stencil(Vec3 X) {
   return {stencil_cosine4(X.x), stencil_cosine4(X.y), stencil_cosine4(X.z)};
+}
+
+// How spreading treats a ghost row (scene key cells.wall_spreading, docs/method/03-immersed-boundary.md):
+//  adjoint: the transpose of interpolation. Interpolation reads a ghost as 2 u_wall - u(mirror):
+//           -D on the mirror node and 2 D on the wall. Spreading therefore adds -D F to the mirror
+//           node and gives 2 D F to the wall (wall_share), so that sum_m F_m.v_m = sum_n f_n.u_n +
+//           F_wall.u_wall exactly, and fluid plus walls receive the force and torque of the
+//           free-space kernel.
+//  mirror:  the ghost's +D F is added to the mirror node (the fluid keeps all of F; the torque is
+//           off by up to 0.65 |F|).
+enum class WallSpreading { adjoint, mirror };
+
+// The stencil spreading uses: marker_stencil's, with the y weights of ghost rows negated under
+// the adjoint rule (an exact sign flip: D = (wx wy) wz changes sign and nothing else).
+RBC_HD_INLINE MarkerStencil spreading_stencil(Vec3 X, int ny, WallSpreading rule) {
+  MarkerStencil st = marker_stencil(X);
+  if (rule == WallSpreading::adjoint)
+    for (int j = 0; j < 4; ++j)
+      if (ghost_side(st.y.first + j, ny) != 0) st.y.w[j] = -st.y.w[j];
+  return st;
+}
+
+// The shares of a marker's force the walls take under the adjoint rule: 2 sum of the ghost rows'
+// y weights beyond each wall (x and z weights sum to 1). Zero for markers 2 or more spacings
+// from both walls, and under the mirror rule.
+struct WallShare {
+  double top = 0, bottom = 0;
+};
+RBC_HD_INLINE WallShare wall_share(Vec3 X, int ny, WallSpreading rule) {
+  WallShare w;
+  if (rule != WallSpreading::adjoint) return w;
+  const Stencil1D sy = stencil_cosine4(X.y);
+  for (int j = 0; j < 4; ++j) {
+    const int side = ghost_side(sy.first + j, ny);
+    if (side > 0) w.top += 2.0 * sy.w[j];
+    if (side < 0) w.bottom += 2.0 * sy.w[j];
+  }
+  return w;
 }
 
 // Stencil entry k: the fluid node it reads/writes, its weight D, and its ghost side.

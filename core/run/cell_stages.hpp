@@ -38,6 +38,9 @@ class CellStages {
   // Observables at the current positions: needs the forces of the current positions
   // (spread_forces called first) and the velocity of the current time (the last advect's).
   virtual CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) = 0;
+  // The force the last spread_forces gave the walls directly (the adjoint wall rule,
+  // core/ibm/wall_force.hpp); zero under the mirror rule.
+  virtual WallExchange wall_force() const = 0;
   virtual bool has_viscosity_contrast() const = 0;
   virtual std::vector<std::string> stage_lines() const = 0;  // "name: detail"
   virtual double indicator_updates() const = 0;

@@ -33,7 +33,7 @@ struct LoopState {
   double next_sample = 0, next_vtk = -1, next_checkpoint = -1;  // in steps
   int vtk_index = 0;
   std::vector<std::pair<double, std::string>> snapshots;  // (strain, file) of fields.pvd
-  WallExchange previous{};          // the exchange of the last step (half of the next row)
+  WallExchange previous{};          // the walls' momentum of the last step (half of the next row)
   std::vector<double> t_s, gd_s, tw_s, mu_s;               // the rows, for the summary's analysis
   std::vector<double> t_prof;       // cell-free oscillatory runs: the velocity profile's samples
   std::vector<std::vector<double>> u_prof;

@@ -203,6 +203,17 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     write_checkpoint(opt.out_dir, scene_toml, st, solver, cells, layer.get());
     saved_at = next;
   };
+  // Momentum the walls gave the suspension in the last step: the fluid's momentum exchange, less
+  // the force the cells gave the walls directly (adjoint wall rule, core/ibm/wall_force.hpp).
+  auto wall_momentum = [&]() {
+    WallExchange e = solver.last_wall_exchange();
+    if (cells) {
+      const WallExchange d = cells->wall_force();
+      e.top -= d.top;
+      e.bottom -= d.bottom;
+    }
+    return e;
+  };
   for (long long n = n0; n < u.total_steps; ++n) {
     clock.lap(PhaseClock::kOutput);  // the previous step's bookkeeping, VTK and progress
     const bool sample = n >= 1 && static_cast<double>(n - n_pre) >= next_sample;
@@ -223,7 +234,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       else
         next_sample += u.sample_every;
       const double tw = 0.5 * (wall_stress_ratio(previous, g, u.mu0, u.gamma_dot0) +
-                               wall_stress_ratio(solver.last_wall_exchange(), g, u.mu0, u.gamma_dot0));
+                               wall_stress_ratio(wall_momentum(), g, u.mu0, u.gamma_dot0));
       const double t = strain_at(n), gd = shear.gamma_dot_ratio(static_cast<double>(n));
       if (const char* bad = first_non_finite(tw, cells ? &obs : nullptr)) {
         ts_file->flush();  // the rows so far stay for diagnosis; no summary.json is written
@@ -241,7 +252,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       r.last = obs;
       if (layer && t >= t_layer) layer->add_sample(cells->node_positions());  // nodes of t_n
     }
-    if (static_cast<double>(n + 1 - n_pre) >= next_sample) previous = solver.last_wall_exchange();  // next row
+    if (static_cast<double>(n + 1 - n_pre) >= next_sample) previous = wall_momentum();  // next row
     clock.lap(PhaseClock::kOutput);
     if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
       try {

@@ -206,6 +206,7 @@ Scene load_scene_text(const std::string& text, const std::string& source,
   sc.count = static_cast<int>(get<int64_t>(root, "cells", "count"));
   sc.phi = get<double>(root, "cells", "phi");
   sc.placement = get<std::string>(root, "cells", "placement");
+  sc.wall_spreading = get<std::string>(root, "cells", "wall_spreading");
   sc.seed = static_cast<int>(get<int64_t>(root, "cells", "seed"));
   sc.packing_seconds = get<double>(root, "cells", "packing_seconds");
   sc.x = get<double>(root, "cells", "x");
@@ -266,7 +267,7 @@ std::string Scene::to_toml() const {
     << "\nLambda = " << R(Lambda) << "\n";
   o << "[shear]\nmode = " << q(mode) << "\nf_in = " << R(f_in) << "\nt_end = " << R(t_end)
     << "\nsamples_per_period = " << samples_per_period << "\nsample_interval = " << R(sample_interval) << "\npre_shear = " << R(pre_shear) << "\n";
-  o << "[cells]\ncount = " << count << "\nphi = " << R(phi) << "\nplacement = " << q(placement)
+  o << "[cells]\ncount = " << count << "\nphi = " << R(phi) << "\nwall_spreading = " << q(wall_spreading) << "\nplacement = " << q(placement)
     << "\nseed = " << seed << "\npacking_seconds = " << R(packing_seconds) << "\nx = " << R(x) << "\ny = " << R(y) << "\nz = " << R(z)
     << "\ntilt = " << R(tilt) << "\nintegrator = " << q(integrator)
     << "\nvolume_constraint = " << (volume_constraint ? "true" : "false")

@@ -25,6 +25,7 @@ struct Scene {
   // [cells]
   int count = 0;
   double phi = 0;
+  std::string wall_spreading = "adjoint";  // "adjoint" or "mirror" (core/ibm/marker_stencil.hpp)
   std::string placement = "lattice";  // several cells: "lattice" or "random" (core/cells/random_packing.hpp)
   int seed = 1;                      // the random placement's seed
   double packing_seconds = 60;       // its CPU time limit

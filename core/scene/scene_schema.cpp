@@ -62,6 +62,9 @@ std::vector<KeySpec> build() {
               "number of cells; 0 = cell-free, 1: placed at x, y, z, > 1: on a lattice (not with phi)"),
       real("cells", "phi", "-", "0.0", 0, false, 0.6, false,
            "volume fraction; > 0 places round(phi V_box / V_cell) cells on a lattice (not with count)"),
+      text("cells", "wall_spreading", "\"adjoint\"", {"adjoint", "mirror"},
+           "spreading within 2 spacings of a wall: the transpose of the interpolation (force and torque of fluid "
+           "plus walls exact), or the older mirror rule (docs/method/03-immersed-boundary.md)"),
       text("cells", "placement", "\"lattice\"", {"lattice", "random"},
            "several cells: parallel cells on a regular lattice, or random positions and orientations packed by "
            "Monte-Carlo compression (docs/method/08-dense-packing.md); both keep 2 dx between membranes"),

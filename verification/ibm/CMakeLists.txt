@@ -4,6 +4,7 @@ rbc_add_test(test_ibm SOURCES
   test_delta_cosine4.cpp
   test_ibm_interpolation.cpp
   test_ibm_spreading.cpp
+  test_ibm_wall_adjoint.cpp
   test_ibm_node_update.cpp
   test_tiled_scatter.cpp
   test_fixed_point_force.cpp)

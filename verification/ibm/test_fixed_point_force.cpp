@@ -32,7 +32,7 @@ Exact exact_spread(const Grid& g, const std::vector<Vec3>& X, const std::vector<
   const std::size_t N = g.nodes();
   Exact e{std::vector<long double>(3 * N, 0.0L), std::vector<int>(N, 0)};
   for (std::size_t m = 0; m < X.size(); ++m) {
-    const MarkerStencil st = marker_stencil(X[m]);
+    const MarkerStencil st = spreading_stencil(X[m], g.ny, WallSpreading::adjoint);  // as ForceSpreader
     for (int k = 0; k < kStencilNodes; ++k) {
       const StencilNode s = stencil_node(st, g, k);
       e.f[s.node] += s.D * F[m].x;

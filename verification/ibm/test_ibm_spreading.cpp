@@ -12,6 +12,7 @@
 #include "core/ibm/delta_cosine4.hpp"
 #include "core/ibm/fixed_point_force.hpp"
 #include "core/ibm/marker_stencil.hpp"
+#include "core/ibm/wall_force.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_node_update.hpp"
 #include "reference/ibm_spreading.hpp"
@@ -52,7 +53,8 @@ Sums field_sums(const Grid& g, const std::vector<double>& f, Vec3 centre) {
 
 }  // namespace
 
-// Sum of the field = sum of F_m. Per marker the weights sum to 1 within 4 eps
+// Sum of the field plus the walls' direct share (adjoint rule, core/ibm/wall_force.hpp; zero
+// away from the walls) = sum of F_m. Per marker the weights sum to 1 within 4 eps
 // (test_delta_cosine4), the 3-factor products add <= 16 eps per weight relative, and each node
 // sum adds at most 2^-(e+1) per contribution (fixed point, core/ibm/fixed_point_force.hpp) and
 // eps of its value on the way back: bound 64 eps sum|F_m| + 64 M 2^-(e+1) (measured far below).
@@ -76,9 +78,11 @@ TEST(IbmSpreading, TotalForceConserved) {
       absF += std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z);
     }
     const Sums s = field_sums(g, f, {6.5, 5, 5.5});
+    const WallExchange W = ibm::direct_wall_force(X, F, g.ny, sp.wall_rule());
+    const long double w[3] = {W.top.x + W.bottom.x, W.top.y + W.bottom.y, W.top.z + W.bottom.z};
     double err = 0;
-    for (int a = 0; a < 3; ++a) err = std::fmax(err, static_cast<double>(std::fabs(s.f[a] - tot[a])));
-    std::printf("[ibm] total force, %-13s: |sum f - sum F| = %.2e (sum|F| = %.0f, tol %.1e)\n", c.name, err,
+    for (int a = 0; a < 3; ++a) err = std::fmax(err, static_cast<double>(std::fabs(s.f[a] + w[a] - tot[a])));
+    std::printf("[ibm] total force, %-13s: |sum f + walls - sum F| = %.2e (sum|F| = %.0f, tol %.1e)\n", c.name, err,
                 static_cast<double>(absF), 64 * kEps * static_cast<double>(absF) + fixed);
     EXPECT_LE(err, 64 * kEps * static_cast<double>(absF) + fixed) << c.name;
   }
@@ -87,8 +91,9 @@ TEST(IbmSpreading, TotalForceConserved) {
 // Torque of one spread marker about the marker: T = sum_n (x_n - X) x f_n = M1 x F with M1 the
 // first moments (m(s_x), m(s_y), m(s_z)) of the cosine kernel: zero only at on-node or mid-node
 // positions. In the bulk we check T = M1 x F to round-off (r <= 2, so 2 x the force bound).
-// Near a wall the mirror rule moves a ghost row's force from Y_g < 0 to -Y_g: the torque gains
-// (sum_ghost 2|Y_g| w) e_y x F. Measured, not asserted beyond being that expression.
+// Near a wall the mirror rule (the older one, cells.wall_spreading = "mirror") moves a ghost row's
+// force from Y_g < 0 to -Y_g: the torque gains (sum_ghost 2|Y_g| w) e_y x F. Measured, not
+// asserted beyond being that expression. The adjoint rule's torque: test_ibm_wall_adjoint.cpp.
 TEST(IbmSpreading, TorqueBulkAndNearWalls) {
   const Grid g{12, 12, 12};
   std::mt19937_64 rng(3);
@@ -116,7 +121,7 @@ TEST(IbmSpreading, TorqueBulkAndNearWalls) {
   for (int i = 0; i <= 40; ++i) {  // Y from the wall plane to two spacings inside
     const Vec3 X{6.25, 0.05 * i, 6.0}, F{0.0, 0.0, 1.0};
     std::vector<double> f;
-    reference::spread_forces(g, {X}, {F}, f);
+    reference::spread_forces(g, {X}, {F}, f, ibm::WallSpreading::mirror);
     const Sums s = field_sums(g, f, X);
     const ibm::MarkerStencil st = ibm::marker_stencil(X);
     const Vec3 M1{ibm::first_moment_cosine4(st.x.s), ibm::first_moment_cosine4(st.y.s),
@@ -217,7 +222,7 @@ TEST(IbmSpreading, GatherEqualsReverseSerialScatterBitForBit) {
   const ibm::FixedScale sc = sp.last_scale();
   std::vector<ibm::FixedForce> acc(N);
   for (std::size_t m = X.size(); m-- > 0;) {
-    const ibm::MarkerStencil st = ibm::marker_stencil(X[m]);
+    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g.ny, sp.wall_rule());
     for (int k = ibm::kStencilNodes - 1; k >= 0; --k) {
       const ibm::StencilNode e = ibm::stencil_node(st, g, k);
       ibm::add_fixed(acc[e.node], ibm::quantized_contribution(e.D, F[m], sc));

@@ -53,7 +53,7 @@ Bins make_bins(const Grid& g, const std::vector<Vec3>& X) {
   std::vector<std::size_t> key(X.size());
   b.start.assign(bin_count(g) + 1, 0);
   for (std::size_t m = 0; m < X.size(); ++m) {
-    const MarkerStencil ms = marker_stencil(X[m]);
+    const MarkerStencil ms = spreading_stencil(X[m], g.ny, WallSpreading::adjoint);  // as the spreader
     b.st.push_back(tile_stencil(ms, g));
     key[m] = stencil_bin(ms, g);
     b.start[key[m] + 1] += 1;
