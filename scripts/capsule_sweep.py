@@ -32,7 +32,7 @@ except ImportError:  # Python < 3.11: the resolved scene.toml is flat "key = val
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIELDS = ["tag", "law", "C", "Ca0", "lambda", "a0_nodes", "mesh_level", "Re", "tau0", "collision", "backend", "t_end", "steps",
           "wall_seconds", "phi", "taylor_D", "drift", "theta_over_pi", "a_max", "mu_sp",
-          "mu_sp_over_phi", "N1", "N2"]
+          "mu_sp_over_phi", "N1", "N2", "wall_stress", "wall_spreading"]
 
 
 def parse_cases(path):
@@ -124,6 +124,8 @@ def run_case(exe, tag, sets, backend="reference", runs=None):
         "mu_sp": f"{mu:.6f}", "mu_sp_over_phi": f"{mu / phi:.4f}",
         "N1": f"{window_mean(rows, 'N1', t_end - 1, t_end):.6f}",
         "N2": f"{window_mean(rows, 'N2', t_end - 1, t_end):.6f}",
+        "wall_stress": f"{window_mean(rows, 'wall_stress', t_end - 1, t_end):.6f}",
+        "wall_spreading": cells.get("wall_spreading", "mirror"),
     }
 
 
