@@ -73,6 +73,11 @@ add_custom_target(rbc_build_info
 
 add_subdirectory(core)
 add_subdirectory(reference)
+# The fast CPU backend (derived from the reference, same bits) needs x86-64 target clones.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  add_subdirectory(cpu)
+  set(RBC_HAVE_FAST_CPU ON)
+endif()
 if(RBC_HAVE_CUDA)
   add_subdirectory(gpu)
 endif()

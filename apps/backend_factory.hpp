@@ -1,6 +1,7 @@
 #pragma once
-// Chooses the solver behind the FluidSolver and CellStages interfaces: "reference" (OpenMP) or
-// "gpu" (CUDA).
+// Chooses the solver behind the FluidSolver and CellStages interfaces: "cpu" (the fast CPU
+// solver, derived from the reference and equal to it bit for bit; the default), "reference"
+// (the readable OpenMP loops) or "gpu" (CUDA).
 #include <memory>
 #include <string>
 

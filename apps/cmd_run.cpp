@@ -1,4 +1,4 @@
-// `rbcrheo run SCENE [--set section.key=value ...] [--out DIR [--overwrite]] [--backend reference|gpu] [--threads N]`
+// `rbcrheo run SCENE [--set section.key=value ...] [--out DIR [--overwrite]] [--backend cpu|reference|gpu] [--threads N]`
 // Validates everything before the run directory is created (bad input: exit 2, nothing written);
 // a non-empty DIR only with --overwrite (core/run/run_directory.hpp).
 // `rbcrheo resume DIR [--backend ...] [--threads N]`: the same run, continued from its checkpoint.
@@ -27,13 +27,14 @@ namespace rbc::app {
 namespace {
 
 struct RunArgs {
-  std::string out, backend = "reference";
+  std::string out, backend = "cpu";
   int threads = 0;
   bool quiet = false, overwrite = false;
 };
 
 void add_common_options(CLI::App* app, RunArgs& a) {
-  app->add_option("--backend", a.backend, "reference (OpenMP) or gpu (CUDA)");
+  app->add_option("--backend", a.backend,
+                  "cpu (the fast CPU solver, the default), reference (the readable OpenMP loops; the same bits) or gpu (CUDA)");
   app->add_option("--threads", a.threads, "OpenMP threads (default: all cores)");
   app->add_flag("--quiet", a.quiet, "no progress line");
 }

@@ -1,4 +1,4 @@
-// Reference LBM throughput beside a copy kernel in the same process.
+// CPU LBM throughput (the reference's plain loops and the fast CPU backend) beside a copy kernel in the same process.
 // Byte model (docs/performance.md): a two-lattice D3Q19 FP64 step reads and writes 19 doubles per
 // node, 2 * 19 * 8 = 304 B/node; uniform tau and no force add nothing. Flop model: ~ 270
 // flop/node (moments 76, equilibria 19 x 11, relaxation 19 x 3). The copy kernel moves the same
@@ -16,6 +16,9 @@
 #include "benchmarks/bench_provenance.hpp"
 #include "core/lbm/d3q19.hpp"
 #include "reference/lbm_solver.hpp"
+#ifdef RBC_HAVE_FAST_CPU
+#include "cpu/fast_lbm_solver.hpp"
+#endif
 #include "core/run/run_driver.hpp"
 
 using namespace rbc;
@@ -69,10 +72,12 @@ void BM_CopyKernel(benchmark::State& st) {
   st.counters["B/node"] = kBytesPerNode;
 }
 
-void BM_ReferenceLbmStep(benchmark::State& st) {
+// The readable reference (plain loops) and the fast CPU backend derived from it (the same bits).
+template <class Solver>
+void BM_LbmStep(benchmark::State& st) {
   const int threads = static_cast<int>(st.range(0));
   omp_set_num_threads(threads);
-  reference::LbmSolver s(kGrid, 1.0);
+  Solver s(kGrid, 1.0);
   run::initialise_at_rest(s);
   for (int k = 0; k < 2; ++k) s.step({0.01, -0.01});  // warm-up: first touch, page faults
   for (auto _ : st) s.step({0.01, -0.01});
@@ -82,6 +87,13 @@ void BM_ReferenceLbmStep(benchmark::State& st) {
   st.counters["B/node"] = kBytesPerNode;
   st.counters["flop/node"] = 270;
 }
+
+// The backend a CPU run uses by default (--backend cpu).
+#ifdef RBC_HAVE_FAST_CPU
+using FastSolver = cpu::FastLbmSolver;
+#else
+using FastSolver = reference::LbmSolver;
+#endif
 
 // The shared machine's bandwidth drifts between benchmarks (the copy kernel alone varies by 40%
 // from run to run), so the fraction is also measured interleaved: each repetition times one copy
@@ -93,7 +105,7 @@ void BM_InterleavedFraction(benchmark::State& st) {
   std::vector<double> a(n), b(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) a[k] = 1.0, b[k] = 0.0;
-  reference::LbmSolver s(kGrid, 1.0);
+  FastSolver s(kGrid, 1.0);
   run::initialise_at_rest(s);
   for (int k = 0; k < 2; ++k) s.step({0.01, -0.01});
   std::vector<double> fractions, lbm_gbs, copy_gbs, nt_gbs, nt_fractions;
@@ -171,7 +183,10 @@ class RooflineReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 BENCHMARK(BM_CopyKernel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
-BENCHMARK(BM_ReferenceLbmStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_LbmStep<reference::LbmSolver>)->Name("BM_ReferenceLbmStep")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+#ifdef RBC_HAVE_FAST_CPU
+BENCHMARK(BM_LbmStep<cpu::FastLbmSolver>)->Name("BM_FastCpuLbmStep")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+#endif
 BENCHMARK(BM_InterleavedFraction)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(31)->UseRealTime();
 
 int main(int argc, char** argv) {

@@ -7,7 +7,7 @@
 #define RBC_HD
 #endif
 // A translation unit that calls core functions with SIMD packs from inside GCC target clones
-// (reference/row_collision.cpp) defines RBC_FORCE_INLINE_CORE before its includes: every core
+// (cpu/row_collision.cpp) defines RBC_FORCE_INLINE_CORE before its includes: every core
 // function is then inlined into each clone. An out-of-line copy would be compiled for one
 // target only, and a clone built for another would pass it the pack in the wrong registers
 // (the vector-argument ABI differs between AVX-512 and SSE2 code), giving garbage.

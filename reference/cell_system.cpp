@@ -40,7 +40,7 @@ CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u, CellSetup s
     : g_(u.grid), a0_(u.a0), Gs_(u.Gs), mu0_(u.mu0), gamma_dot0_(u.gamma_dot0), lambda_(s.lambda), tau0_(u.tau0),
       indicator_bound_(s.indicator_bound), volume_constraint_(s.volume_constraint),
       integrator_(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
-      mech_(std::move(setup.reference), setup.parameters), spreader_(u.grid, ibm::wall_spreading_of(s.wall_spreading)),
+      mech_(std::move(setup.reference), setup.parameters), spreader_(std::make_unique<ForceSpreader>(u.grid, ibm::wall_spreading_of(s.wall_spreading))),
       indicator_(u.grid),
       X_(std::move(setup.X)) {
   check_markers_in_channel(g_, X_);
@@ -79,8 +79,8 @@ void CellSystem::spread_forces(std::vector<double>& field) {
   F_.resize(f_.size());
   for (std::size_t i = 0; i < f_.size(); ++i) F_[i] = (Gs_ * a0_) * f_[i];
   if (field.size() != 3 * g_.nodes()) field.assign(3 * g_.nodes(), 0.0);
-  spreader_.spread(X_, F_, field, ForceSpreader::Clear::touched);
-  wall_force_ = ibm::direct_wall_force(X_, F_, g_.ny, spreader_.wall_rule());
+  spreader_->spread(X_, F_, field, Spreading::Clear::touched);
+  wall_force_ = ibm::direct_wall_force(X_, F_, g_.ny, spreader_->wall_rule());
 }
 
 void CellSystem::advect(const std::vector<double>& u, const WallSpeeds& walls) {

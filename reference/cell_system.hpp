@@ -54,6 +54,10 @@ class CellSystem final : public run::CellStages {
   run::CellObservables observe(const std::vector<double>& u, const WallSpeeds& walls);
 
   const std::vector<Vec3>& nodes() const { return X_; }
+  // Spread with another implementation of the same field (the fast CPU backend's gather,
+  // cpu/gather_spreading.hpp); its first call clears the whole field.
+  void use_spreading(std::unique_ptr<Spreading> s) { spreader_ = std::move(s); }
+  ibm::WallSpreading wall_rule() const { return spreader_->wall_rule(); }
   const membrane::MembraneReference& reference_mesh() const { return mech_.reference(); }
   int num_cells() const { return static_cast<int>(X_.size() / mech_.num_nodes()); }
 
@@ -63,7 +67,7 @@ class CellSystem final : public run::CellStages {
   bool volume_constraint_;
   NodeIntegrator integrator_;
   MembraneMechanics mech_;
-  ForceSpreader spreader_;
+  std::unique_ptr<Spreading> spreader_;  // the scatter, or the fast CPU gather (same bits)
   InteriorIndicator indicator_;
   std::vector<Vec3> X_, X_at_indicator_;  // lattice coordinates
   std::vector<Vec3> x_a0_, f_, F_;        // a0 units; forces [Gs a0] and lattice

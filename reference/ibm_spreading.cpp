@@ -5,20 +5,30 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/ibm/fixed_point_force.hpp"
-#include "core/ibm/gather_node_force.hpp"
 #include "core/ibm/marker_bins.hpp"
-#include "core/ibm/marker_stencil.hpp"
 #include "reference/ibm_interpolation.hpp"
 
 namespace rbc::reference {
 
 ForceSpreader::ForceSpreader(const Grid& g, ibm::WallSpreading rule) : g_(g), rule_(rule) {}
 
-// The fixed-point scale (core/ibm/fixed_point_force.hpp): Fmax over the markers' components and
-// the most markers in one bin (core/ibm/marker_bins.hpp; bin_[m] from step 1). Maxima and
-// counts: order-free.
-ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& F) {
+void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field, Clear clear) {
+  if (F.size() != X.size()) throw std::invalid_argument("spread: F.size() != X.size()");
+  check_markers_in_channel(g_, X);
+  const std::size_t N = g_.nodes();
+  if (sum_.size() != N) {
+    sum_.assign(N, ibm::FixedForce{});
+    hit_.assign(N, 0);
+  }
+
+  // Clear: the whole field, or only what the previous call wrote.
+  if (clear == Clear::all || !has_previous_)
+    std::fill(field, field + 3 * N, 0.0);
+  else
+    for (std::size_t n : touched_) field[n] = field[N + n] = field[2 * N + n] = 0.0;
+
+  // 1. The fixed-point scale: max |F| over the components (non-finite: every touched node NaN)
+  //    and the most markers whose stencils start in one bin (counts: order-free).
   double Fmax = 0;
   bool finite = true;
   for (const Vec3& f : F) {
@@ -26,90 +36,39 @@ ibm::FixedScale ForceSpreader::scale_of(const std::vector<Vec3>& F) {
     if (!(a <= DBL_MAX)) finite = false;
     else Fmax = std::max(Fmax, a);
   }
-  if (bin_markers_.size() != ibm::bin_count(g_)) bin_markers_.assign(ibm::bin_count(g_), 0);
-  long long most = 0;
-  for (std::size_t b : bin_) most = std::max<long long>(most, ++bin_markers_[b]);
-  for (std::size_t b : bin_) bin_markers_[b] = 0;  // ready for the next call
-  return ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
-}
+  if (in_bin_.size() != ibm::bin_count(g_)) in_bin_.assign(ibm::bin_count(g_), 0);
+  int most = 0;
+  for (const Vec3& x : X) most = std::max(most, ++in_bin_[ibm::stencil_bin(ibm::marker_stencil(x), g_)]);
+  for (const Vec3& x : X) in_bin_[ibm::stencil_bin(ibm::marker_stencil(x), g_)] = 0;
+  scale_ = ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
 
-void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field,
-                           Clear clear) {
-  if (F.size() != X.size()) throw std::invalid_argument("spread: F.size() != X.size()");
-  check_markers_in_channel(g_, X);
-  const std::size_t N = g_.nodes();
-  const long M = static_cast<long>(X.size());
-  constexpr int K = ibm::kStencilNodes;
-
-  // Clear: the whole field, or only what the previous call wrote.
-  if (clear == Clear::all || !has_previous_) {
-    const long n3 = static_cast<long>(3 * N);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n3; ++i) field[i] = 0.0;
-  } else {
-    const long T = static_cast<long>(touched_.size());
-#pragma omp parallel for schedule(static)
-    for (long r = 0; r < T; ++r)
-      for (int a = 0; a < 3; ++a) field[a * N + touched_[r]] = 0.0;
-  }
-
-  // 1. Contributions, 64 per marker (the wall rule's ghost sign in the stencil), in slot order, and
-  //    each marker's bin for the fixed-point scale.
-  c_.resize(static_cast<std::size_t>(K) * M);
-  D_.resize(c_.size());
-  bin_.resize(M);
-#pragma omp parallel for schedule(static)
-  for (long m = 0; m < M; ++m) {
-    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_);
-    bin_[m] = ibm::stencil_bin(st, g_);
-    const ibm::StencilRows rw = ibm::stencil_rows(st, g_);  // = stencil_node, entry by entry
-    std::size_t slot = static_cast<std::size_t>(K) * m;
-    for (int kz = 0; kz < 4; ++kz)
-      for (int ky = 0; ky < 4; ++ky)
-        for (int kx = 0; kx < 4; ++kx, ++slot) {
-          c_[slot] = {g_.index(rw.x[kx], rw.y[ky], rw.z[kz]), slot};
-          D_[slot] = ibm::stencil_weight(st.x.w[kx], st.y.w[ky], st.z.w[kz]);
-        }
-  }
-
-  scale_ = scale_of(F);
-
-  // 2. Group the slots by node, keeping ascending slot order within each node: the touched
-  //    nodes, sorted, get ranks r; a counting sort places each slot in its node's run
-  //    c_[run_[r] .. run_[r+1]). Same sequence as sorting by (node, slot), in O(M) work
-  //    besides sorting the touched nodes.
-  if (rank_.size() != N) rank_.assign(N, -1);
+  // 2. Scatter: each marker adds D F_m, rounded to a multiple of 2^-e, to its 64 nodes.
   touched_.clear();
-  for (const Contribution& e : c_)
-    if (rank_[e.node] == -1) {
-      rank_[e.node] = 0;
-      touched_.push_back(e.node);
+  for (std::size_t m = 0; m < X.size(); ++m) {
+    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_);
+    for (int k = 0; k < ibm::kStencilNodes; ++k) {
+      const ibm::StencilNode e = ibm::stencil_node(st, g_, k);
+      ibm::add_fixed(sum_[e.node], ibm::quantized_contribution(e.D, F[m], scale_));
+      if (!hit_[e.node]) {
+        hit_[e.node] = 1;
+        touched_.push_back(e.node);
+      }
     }
-  std::sort(touched_.begin(), touched_.end());
-  const std::size_t T = touched_.size();
-  for (std::size_t r = 0; r < T; ++r) rank_[touched_[r]] = static_cast<std::int64_t>(r);
-  run_.assign(T + 1, 0);
-  for (const Contribution& e : c_) run_[rank_[e.node] + 1] += 1;
-  for (std::size_t r = 0; r < T; ++r) run_[r + 1] += run_[r];
-  order_.resize(c_.size());
-  next_.assign(run_.begin(), run_.end() - 1);
-  for (const Contribution& e : c_) order_[next_[rank_[e.node]]++] = e.slot;
-  for (std::size_t r = 0; r < T; ++r) rank_[touched_[r]] = -1;  // ready for the next call
+  }
 
-  // 3. Gather: each touched node sums its contributions (fixed point: any order gives these bits).
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < static_cast<long>(T); ++r) {
-    const Vec3 f = ibm::gather_node_force(order_.data(), run_[r], run_[r + 1], D_.data(), F.data(), scale_);
-    const std::size_t n = touched_[r];
-    field[n] = f.x;
-    field[N + n] = f.y;
-    field[2 * N + n] = f.z;
+  // 3. Each touched node converts its integer sum back once; untouched nodes hold 0.
+  std::sort(touched_.begin(), touched_.end());
+  for (std::size_t n : touched_) {
+    const Vec3 f = ibm::dequantize(sum_[n], scale_);
+    field[n] = f.x, field[N + n] = f.y, field[2 * N + n] = f.z;
+    sum_[n] = ibm::FixedForce{};
+    hit_[n] = 0;
   }
   has_previous_ = true;
 }
 
-void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                           std::vector<double>& field, Clear clear) {
+void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field,
+                           Clear clear) {
   if (field.size() != 3 * g_.nodes()) throw std::invalid_argument("force field size != 3*nodes");
   spread(X, F, field.data(), clear);
 }

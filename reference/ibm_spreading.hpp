@@ -1,19 +1,13 @@
 #pragma once
-// Reference (OpenMP) IBM spreading of marker forces onto the lattice force field,
-//   f(x_n) = sum_m F_m D(x_n - X_m)          (paper eq. delta_f, lattice units dx = 1),
-// written as a GATHER whose sums are in 64-bit fixed point (core/ibm/fixed_point_force.hpp,
-// decision 38), so the field is bitwise independent of the thread count and of any order:
-//   1. every marker lists its 64 stencil contributions (fluid node, marker m, slot k, D),
-//      a ghost row's contribution going to its mirror row with the sign of the wall rule
-//      (core/ibm/marker_stencil.hpp: spreading_stencil);
-//      then the scale 2^-e of the fixed point, from max |F| and the most markers in one bin;
-//   2. the contributions are grouped by node (a counting sort over the touched nodes);
-//   3. each touched node adds its contributions, each rounded to a multiple of 2^-e, as
-//      integers, and converts the sum back once; untouched nodes hold 0.
-// Work is O(M) in the number of markers M (plus sorting the touched nodes), never a pass over
-// the lattice, except the
-// optional full clear (Clear::all). The field feeds the Guo forcing
-// (FluidSolver::set_force_field). docs/method/03-immersed-boundary.md.
+// IBM spreading of the marker forces onto the lattice force field (paper eq. delta_f, dx = 1):
+//   f(x_n) = sum_m F_m D(x_n - X_m),
+// a plain scatter: every marker adds its 64 stencil contributions D F_m to their nodes
+// (core/ibm/marker_stencil.hpp: spreading_stencil, with the wall rule's mirror rows). The sums
+// are in 64-bit fixed point (core/ibm/fixed_point_force.hpp, decision 38): integers add in any
+// order to the same value, so the field is independent of the marker order and of the thread
+// count, and the GPU's spreadings and the fast CPU gather (cpu/gather_spreading.hpp) give it bit
+// for bit. The scale 2^-e of the fixed point comes from max |F| and the most markers whose
+// stencils start in one bin (core/ibm/marker_bins.hpp). docs/method/03-immersed-boundary.md.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -25,22 +19,29 @@
 
 namespace rbc::reference {
 
-class ForceSpreader {
+// What the cell stages need of a spreading: the reference scatter below, or the fast CPU
+// gather (cpu/gather_spreading.hpp), which gives the same bits.
+class Spreading {
  public:
-  // all: zero the whole field first. touched: zero only the nodes this spreader touched in its
-  // previous call (the caller promises nothing else wrote to the field since; the first call
-  // always clears all).
+  // all: zero the whole field first. touched: zero only the nodes the previous call wrote (the
+  // caller promises nothing else wrote to the field since; the first call always clears all).
   enum class Clear { all, touched };
-
-  explicit ForceSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
-  ibm::WallSpreading wall_rule() const { return rule_; }
-
-  // field: 3 * g.nodes() doubles, SoA (field[a * nodes + n]). F.size() must equal X.size().
+  virtual ~Spreading() = default;
+  // field: 3 * nodes doubles, SoA (field[a * nodes + n]). F.size() must equal X.size().
   // Throws as check_markers_in_channel (ibm_interpolation.hpp).
-  void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field,
-              Clear clear = Clear::all);
+  virtual void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field,
+                      Clear clear) = 0;
+  virtual ibm::WallSpreading wall_rule() const = 0;
+};
+
+class ForceSpreader final : public Spreading {
+ public:
+  explicit ForceSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
+  ibm::WallSpreading wall_rule() const override { return rule_; }
+
+  void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field, Clear clear = Clear::all);
   void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field,
-              Clear clear = Clear::all);
+              Clear clear = Clear::all) override;
 
   // Nodes written by the last call, ascending (the nodes Clear::touched zeroes next time).
   const std::vector<std::size_t>& touched_nodes() const { return touched_; }
@@ -48,23 +49,13 @@ class ForceSpreader {
   const ibm::FixedScale& last_scale() const { return scale_; }
 
  private:
-  struct Contribution {
-    std::uint64_t node;  // fluid node receiving the force
-    std::uint64_t slot;  // 64 m + k: marker m, stencil entry k
-  };
-  ibm::FixedScale scale_of(const std::vector<Vec3>& F);
   Grid g_;
   ibm::WallSpreading rule_;
   ibm::FixedScale scale_;
-  std::vector<int> bin_markers_;     // per marker bin: markers in it (zero between calls)
-  std::vector<std::size_t> bin_;     // per marker: its bin
-  std::vector<Contribution> c_;
-  std::vector<double> D_;            // weight per slot
-  std::vector<std::size_t> touched_; // ascending
-  std::vector<std::size_t> run_;     // slots of touched_[r] are order_[run_[r] .. run_[r+1])
-  std::vector<std::uint64_t> order_; // slots grouped by node, ascending within a node
-  std::vector<std::size_t> next_;    // counting-sort cursors
-  std::vector<std::int64_t> rank_;   // per lattice node: rank in touched_, -1 when untouched
+  std::vector<ibm::FixedForce> sum_;  // per lattice node, zero between calls
+  std::vector<char> hit_;             // per lattice node: touched by this call
+  std::vector<std::size_t> touched_;  // ascending
+  std::vector<int> in_bin_;           // per bin: markers counted (zero between calls)
   bool has_previous_ = false;
 };
 

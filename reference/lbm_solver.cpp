@@ -1,29 +1,127 @@
 #include "reference/lbm_solver.hpp"
 
-#include <omp.h>
-
-#include <algorithm>
 #include <stdexcept>
 
-#include "core/lbm/bgk_collision.hpp"
+#include "core/lbm/collision.hpp"
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/moving_wall.hpp"
 #include "core/lbm/wall_exchange.hpp"
-#include "reference/row_collision.hpp"
-#include "reference/simd_pack.hpp"
 
 namespace rbc::reference {
 
 using namespace rbc::d3q19;
 
-LbmSolver::LbmSolver(const Grid& g, double tau0)
-    : g_(g), N_(g.nodes()), f_(Q * g.nodes()), f_next_(Q * g.nodes()), tau0_(tau0),
-      row_exchange_(2 * static_cast<std::size_t>(g.nz)) {
+LbmSolver::LbmSolver(const Grid& g, double tau0) : g_(g), N_(g.nodes()), tau0_(tau0) {
   std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
-  const std::vector<double> feq = equilibrium_populations(g_, rho, u);
-  f_.assign(feq.begin(), feq.end());
+  f_ = equilibrium_populations(g_, rho, u);  // fluid at rest
+  f_next_.resize(f_.size());
 }
 
+// ---- one step: walls, then stream and collide every node ------------------------------------
+
+// Ladd momentum exchange of this step's wall links (core/lbm/moving_wall.hpp), one partial sum
+// per wall row in ascending x, the rows summed in a fixed order (core/lbm/wall_exchange.hpp).
+WallExchange LbmSolver::wall_exchange(const WallSpeeds& walls) const {
+  std::vector<Vec3> rows(2 * static_cast<std::size_t>(g_.nz));
+  for (int z = 0; z < g_.nz; ++z)
+    for (int wall = 0; wall < 2; ++wall) {
+      const int y = wall == 0 ? g_.ny - 1 : 0, dir = wall == 0 ? +1 : -1;
+      const double uw = wall == 0 ? walls.top : walls.bottom;
+      for (int x = 0; x < g_.nx; ++x) {
+        double f[Q];
+        for (int i = 0; i < Q; ++i) f[i] = f_[i * N_ + g_.index(x, y, z)];
+        const lbm::Momentum m = lbm::wall_link_momentum(f, dir, 0.0, 0.0, uw);
+        rows[2 * static_cast<std::size_t>(z) + wall] += Vec3{m.x, m.y, m.z};
+      }
+    }
+  return lbm::sum_wall_rows(rows);
+}
+
+// A coordinate one step beyond the box wraps to the other side (x and z are periodic).
+inline int periodic(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+
+// Streaming (pull): f_i(x, t+1) = f*_i(x - c_i, t), periodic in x and z; a population whose
+// upstream node lies beyond a wall is the bounced-back one, with the wall's momentum.
+void LbmSolver::pull(int x, int y, int z, const WallSpeeds& walls, double f[Q]) const {
+  for (int i = 0; i < Q; ++i) {
+    const int ys = y - c(i, 1);
+    if (ys < 0 || ys >= g_.ny) {
+      const double uw = ys >= g_.ny ? walls.top : walls.bottom;
+      f[i] = lbm::bounce_back_moving(i, f_[opp(i) * N_ + g_.index(x, y, z)], 0.0, 0.0, uw);
+    } else {
+      f[i] = f_[i * N_ + g_.index(periodic(x - c(i, 0), g_.nx), ys, periodic(z - c(i, 2), g_.nz))];
+    }
+  }
+}
+
+Vec3 LbmSolver::force_at(std::size_t n) const {
+  if (force_mode_ == ForceMode::uniform) return F_uniform_;
+  if (force_mode_ == ForceMode::field) return {F_[n], F_[N_ + n], F_[2 * N_ + n]};
+  return {0, 0, 0};
+}
+
+// Collision with Guo forcing (paper eq. LB), BGK or TRT: core/lbm/collision.hpp.
+void LbmSolver::collide(double f[Q], std::size_t n) const {
+  const double tau = tau_.empty() ? tau0_ : tau_[n];
+  const double L = collision_.Lambda;
+  const Vec3 F = force_at(n);
+  const bool force = force_mode_ != ForceMode::none, trt = collision_.trt();
+  if (force && trt) lbm::collide<true, true>(f, tau, L, F.x, F.y, F.z);
+  if (force && !trt) lbm::collide<true, false>(f, tau, L, F.x, F.y, F.z);
+  if (!force && trt) lbm::collide<false, true>(f, tau, L, 0.0, 0.0, 0.0);
+  if (!force && !trt) lbm::collide<false, false>(f, tau, L, 0.0, 0.0, 0.0);
+}
+
+void LbmSolver::step(const WallSpeeds& walls) {
+  exchange_ = wall_exchange(walls);
+#pragma omp parallel for collapse(2) schedule(static) if (N_ >= 4096)
+  for (int z = 0; z < g_.nz; ++z)
+    for (int y = 0; y < g_.ny; ++y)
+      for (int x = 0; x < g_.nx; ++x) {
+        const std::size_t n = g_.index(x, y, z);
+        double f[Q];
+        pull(x, y, z, walls, f);
+        collide(f, n);
+        for (int i = 0; i < Q; ++i) f_next_[i * N_ + n] = f[i];
+        if (fuse_macroscopic_) {  // the fields macroscopic() returns, while f* is at hand
+          const Vec3 F = force_at(n);
+          const auto m = lbm::moments_post_collision<double>(f, F.x, F.y, F.z);
+          rho_[n] = m.rho;
+          u_[n] = m.ux, u_[N_ + n] = m.uy, u_[2 * N_ + n] = m.uz;
+        }
+      }
+  f_.swap(f_next_);
+  macroscopic_fresh_ = fuse_macroscopic_;
+}
+
+// rho and u at the current time from the stored f*: rho u = sum c_i f*_i - F/2.
+void LbmSolver::macroscopic(std::vector<double>& rho, std::vector<double>& u) const {
+  if (macroscopic_fresh_) {
+    rho = rho_;
+    u = u_;
+    return;
+  }
+  rho.assign(N_, 0.0);
+  u.assign(3 * N_, 0.0);
+#pragma omp parallel for schedule(static) if (N_ >= 4096)
+  for (std::size_t n = 0; n < N_; ++n) {
+    double f[Q];
+    for (int i = 0; i < Q; ++i) f[i] = f_[i * N_ + n];
+    const Vec3 F = force_at(n);
+    const auto m = lbm::moments_post_collision<double>(f, F.x, F.y, F.z);
+    rho[n] = m.rho;
+    u[n] = m.ux, u[N_ + n] = m.uy, u[2 * N_ + n] = m.uz;
+  }
+}
+
+// ---- state and settings ---------------------------------------------------------------------
+
+void LbmSolver::expect_macroscopic_every_step(bool on) {
+  fuse_macroscopic_ = on;
+  macroscopic_fresh_ = false;
+  rho_.assign(on ? N_ : 0, 0.0);
+  u_.assign(on ? 3 * N_ : 0, 0.0);
+}
 void LbmSolver::set_uniform_tau(double tau0) {
   tau0_ = tau0;
   tau_.clear();
@@ -44,164 +142,16 @@ void LbmSolver::set_uniform_force(Vec3 F) {
   F_.clear();
 }
 void LbmSolver::set_force_field(const std::vector<double>& F) {
-  macroscopic_fresh_ = false;
   if (F.size() != 3 * N_) throw std::invalid_argument("force field size != 3*nodes");
+  macroscopic_fresh_ = false;
   force_mode_ = ForceMode::field;
   F_ = F;
 }
 void LbmSolver::set_populations(const std::vector<double>& f) {
   if (f.size() != Q * N_) throw std::invalid_argument("population array size != 19*nodes");
   macroscopic_fresh_ = false;
-  f_.assign(f.begin(), f.end());
+  f_ = f;
 }
-void LbmSolver::get_populations(std::vector<double>& f) const { f.assign(f_.begin(), f_.end()); }
-
-// Software prefetch distance in rows: the upstream rows of the row two ahead are requested
-// while this one is streamed (19 read streams are more than the hardware prefetcher follows).
-// A prefetch is a hint and never faults, also past the end of the array.
-constexpr int kPrefetchRows = 2;
-
-// Pull (f_i(x) <- f*_i(x - c_i)): directions with c_ix = 0 are read in place from the upstream
-// row; shifted (periodic in x) and wall-bounced directions go through the row buffer fin.
-// Then collide the row (reference/row_collision.cpp).
-template <bool kForce>
-void LbmSolver::stream_collide_row(int y, int z, const WallSpeeds& walls, double* fin) {
-  const int nx = g_.nx, ny = g_.ny, nz = g_.nz;
-  const std::size_t row = g_.index(0, y, z);
-  RowCollision r{};
-  for (int i = 0; i < Q; ++i) {
-    double* dst = fin + static_cast<std::size_t>(i) * nx;
-    r.fin[i] = dst;
-    const int ys = y - c(i, 1);
-    if (ys < 0 || ys >= ny) {  // upstream node beyond a wall: moving-wall bounce-back
-      const double uw = ys >= ny ? walls.top : walls.bottom;
-      const double* fo = &f_[opp(i) * N_ + row];
-      for (int x = 0; x < nx; ++x) dst[x] = lbm::bounce_back_moving(i, fo[x], 0.0, 0.0, uw);
-      continue;
-    }
-    const int zs = (z - c(i, 2) + nz) % nz;
-    const double* src = &f_[i * N_ + g_.index(0, ys, zs)];
-    for (int k = 0; k < nx; k += 8) __builtin_prefetch(src + kPrefetchRows * nx + k);
-    const int cx = c(i, 0);
-    if (cx == 0) {  // no shift: the collision reads the upstream row in place
-      r.fin[i] = src;
-    } else if (cx == 1) {  // x - 1, periodic
-      dst[0] = src[nx - 1];
-      std::copy(src, src + nx - 1, dst + 1);
-    } else {               // x + 1, periodic
-      std::copy(src + 1, src + nx, dst);
-      dst[nx - 1] = src[0];
-    }
-  }
-  // Uniform tau and force come from row buffers, so every node reads its tau and F the same way.
-  double* tau_buf = fin + static_cast<std::size_t>(Q) * nx;  // row buffers after the 19 rows
-  double* F_buf = tau_buf + nx;
-  const double* tau_row = tau_buf;
-  if (tau_.empty())
-    std::fill(tau_buf, tau_buf + nx, tau0_);
-  else
-    tau_row = tau_.data() + row;
-  const double *Fx_row = F_buf, *Fy_row = F_buf + nx, *Fz_row = F_buf + 2 * nx;
-  if (kForce && force_mode_ == ForceMode::field) {
-    Fx_row = F_.data() + row;
-    Fy_row = F_.data() + N_ + row;
-    Fz_row = F_.data() + 2 * N_ + row;
-  } else if (kForce) {
-    std::fill(F_buf, F_buf + nx, F_uniform_.x);
-    std::fill(F_buf + nx, F_buf + 2 * nx, F_uniform_.y);
-    std::fill(F_buf + 2 * nx, F_buf + 3 * nx, F_uniform_.z);
-  }
-  r.fout = F_buf + 3 * nx;
-  r.nx = nx;
-  r.tau = tau_row;
-  r.Fx = Fx_row;
-  r.Fy = Fy_row;
-  r.Fz = Fz_row;
-  r.out = f_next_.data() + row;
-  r.N = N_;
-  r.trt = collision_.trt();
-  r.Lambda = collision_.Lambda;
-  if (fuse_macroscopic_) {
-    r.rho = rho_.data() + row;
-    r.ux = u_.data() + row;
-    r.uy = u_.data() + N_ + row;
-    r.uz = u_.data() + 2 * N_ + row;
-  }
-  collide_row(r, kForce);
-}
-
-void LbmSolver::step(const WallSpeeds& walls) {
-  const int nx = g_.nx, ny = g_.ny, nz = g_.nz;
-  // Momentum exchange of this step's wall links, one partial per wall row, summed below in a
-  // fixed order, so the threads that computed the partials do not matter.
-#pragma omp parallel for schedule(static) if (g_.nodes() >= 4096)
-  for (int z = 0; z < nz; ++z) {
-    for (int wall = 0; wall < 2; ++wall) {
-      const int y = wall == 0 ? ny - 1 : 0;
-      const int dir = wall == 0 ? +1 : -1;
-      const double uw = wall == 0 ? walls.top : walls.bottom;
-      Vec3 acc;
-      for (int x = 0; x < nx; ++x) {
-        double fp[Q];
-        const std::size_t n = g_.index(x, y, z);
-        for (int i = 0; i < Q; ++i) fp[i] = f_[i * N_ + n];
-        const lbm::Momentum m = lbm::wall_link_momentum(fp, dir, 0.0, 0.0, uw);
-        acc += Vec3{m.x, m.y, m.z};
-      }
-      row_exchange_[2 * static_cast<std::size_t>(z) + wall] = acc;
-    }
-  }
-  exchange_ = lbm::sum_wall_rows(row_exchange_);
-
-  const bool force = force_mode_ != ForceMode::none;
-#pragma omp parallel if (g_.nodes() >= 4096)
-  {
-    std::vector<double> fin(static_cast<std::size_t>(2 * Q + 4) * nx);  // 19 in + tau + F + 19 out
-#pragma omp for schedule(static)
-    for (int r = 0; r < ny * nz; ++r) {
-      const int y = r % ny, z = r / ny;
-      if (force)
-        stream_collide_row<true>(y, z, walls, fin.data());
-      else
-        stream_collide_row<false>(y, z, walls, fin.data());
-    }
-    stream_fence();  // each thread orders its non-temporal stores before the region's barrier
-  }
-  f_.swap(f_next_);
-  macroscopic_fresh_ = fuse_macroscopic_;
-}
-
-void LbmSolver::expect_macroscopic_every_step(bool on) {
-  fuse_macroscopic_ = on;
-  macroscopic_fresh_ = false;
-  rho_.assign(on ? N_ : 0, 0.0);
-  u_.assign(on ? 3 * N_ : 0, 0.0);
-}
-
-void LbmSolver::macroscopic(std::vector<double>& rho, std::vector<double>& u) const {
-  if (macroscopic_fresh_) {  // computed by the last step (expect_macroscopic_every_step)
-    rho = rho_;
-    u = u_;
-    return;
-  }
-  rho.assign(N_, 0.0);
-  u.assign(3 * N_, 0.0);
-#pragma omp parallel for schedule(static) if (N_ >= 4096)
-  for (std::size_t n = 0; n < N_; ++n) {
-    double f[Q];
-    for (int i = 0; i < Q; ++i) f[i] = f_[i * N_ + n];
-    double Fx = 0, Fy = 0, Fz = 0;
-    if (force_mode_ == ForceMode::uniform) {
-      Fx = F_uniform_.x; Fy = F_uniform_.y; Fz = F_uniform_.z;
-    } else if (force_mode_ == ForceMode::field) {
-      Fx = F_[n]; Fy = F_[N_ + n]; Fz = F_[2 * N_ + n];
-    }
-    const auto m = lbm::moments_post_collision<double>(f, Fx, Fy, Fz);
-    rho[n] = m.rho;
-    u[n] = m.ux;
-    u[N_ + n] = m.uy;
-    u[2 * N_ + n] = m.uz;
-  }
-}
+void LbmSolver::get_populations(std::vector<double>& f) const { f = f_; }
 
 }  // namespace rbc::reference

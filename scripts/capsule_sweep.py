@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run a list of capsule cases and collect their steady observables into one CSV.
 
-usage: scripts/capsule_sweep.py CASES OUT.csv [--jobs N] [--exe PATH] [--backend reference|gpu] [--runs DIR]
+usage: scripts/capsule_sweep.py CASES OUT.csv [--jobs N] [--exe PATH] [--backend cpu|reference|gpu] [--runs DIR]
 
 CASES is a text file, one case per line: a tag, then `section.key=value` overrides of
 data/scenes/capsule_shear.toml (or `scene=PATH` to start from another scene), e.g.
@@ -142,7 +142,7 @@ def case_list_arguments(doc, default_runs):
 
 def main():
     ap = case_list_arguments(__doc__, "runs/sweep")
-    ap.add_argument("--backend", default="reference", choices=["reference", "gpu"])
+    ap.add_argument("--backend", default="cpu", choices=["cpu", "reference", "gpu"])
     a = ap.parse_args()
     cases = parse_cases(a.cases)
     results = {}

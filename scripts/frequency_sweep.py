@@ -3,7 +3,7 @@
 them (|mu_sp|amp, delta, eta', eta'' against f_in, and the power law of eta''; paper Fig. 5(f)).
 
 usage: scripts/frequency_sweep.py SCENE OUTDIR --f-in F [F ...] [--periods N] [--samples-per-period S]
-                                  [--set section.key=value ...] [--jobs J] [--exe PATH] [--backend reference|gpu]
+                                  [--set section.key=value ...] [--jobs J] [--exe PATH] [--backend cpu|reference|gpu]
 
 SCENE is a scene file or `default`. Each frequency F runs SCENE in oscillatory mode with
 shear.f_in = F and shear.t_end = N / F (N whole periods, default 12) into OUTDIR/f_<F>, on one
@@ -31,7 +31,7 @@ def main():
     ap.add_argument("--set", action="append", default=[], dest="sets")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/release/apps/rbcrheo"))
-    ap.add_argument("--backend", default="reference", choices=["reference", "gpu"])
+    ap.add_argument("--backend", default="cpu", choices=["cpu", "reference", "gpu"])
     a = ap.parse_args()
     if a.periods <= 0 or a.jobs < 1:
         print("frequency_sweep: --periods must be > 0 and --jobs >= 1 (got %g, %d)" % (a.periods, a.jobs),

@@ -4,7 +4,7 @@ then `rbcrheo analyze` over the finished ones and the paper's six-panel frequenc
 (Fig. 5, fig:hct01ca005lam5). Chapter: docs/sweeps.md.
 
 usage:
-  scripts/sweep.py plan LIST OUTDIR [--exe PATH] [--backend reference|gpu] [--checkpoint-interval STRAIN]
+  scripts/sweep.py plan LIST OUTDIR [--exe PATH] [--backend cpu|reference|gpu] [--checkpoint-interval STRAIN]
                         [--time HH:MM:SS] [--partition P] [--gpus N] [--cpus N] [--requeue-before SECONDS]
   scripts/sweep.py run LIST OUTDIR --jobs N [the options of plan]
   scripts/sweep.py analyze OUTDIR [--exe PATH]
@@ -58,7 +58,7 @@ def main():
         p.add_argument("list", help="sweep list (TOML; docs/sweeps.md)")
         p.add_argument("outdir")
         p.add_argument("--exe", default=DEFAULT_EXE, help="rbcrheo (default: build/release/apps/rbcrheo)")
-        p.add_argument("--backend", default="reference", choices=["reference", "gpu"])
+        p.add_argument("--backend", default="cpu", choices=["cpu", "reference", "gpu"])
         p.add_argument("--checkpoint-interval", type=float, metavar="STRAIN",
                        help="strain between checkpoints (output.checkpoint_interval): a requeued case resumes")
         p.add_argument("--time", help="Slurm time limit per task, e.g. 12:00:00")

@@ -3,7 +3,7 @@
 //   f_i* = f_i - (f_i - f_i^eq)/tau + S_i
 // Moments (Guo 2002, eq. 19): rho = sum f_i,  rho u = sum c_i f_i + F/2.
 // Summation order is fixed (i = 0..18) so host and device round identically. T is double
-// (GPU, scalar reference) or a pack of nodes (reference row loop, reference/simd_pack.hpp).
+// (reference, GPU) or a pack of nodes (the fast CPU row loop, cpu/simd_pack.hpp).
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/equilibrium.hpp"
 #include "core/lbm/guo_forcing.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Second-order equilibrium (Krüger et al. 2017, eq. 3.54):
 //   f_i^eq = w_i rho [1 + (c_i.u)/cs^2 + (c_i.u)^2/(2 cs^4) - u.u/(2 cs^2)],  cs^2 = 1/3.
-// T is double, or a pack of nodes (reference/simd_pack.hpp) evaluated lane by lane with
+// T is double, or a pack of nodes (cpu/simd_pack.hpp) evaluated lane by lane with
 // the same operations in the same order, hence the same bits.
 #include "core/lbm/d3q19.hpp"
 

@@ -1,5 +1,5 @@
 rbc_add_test(test_lbm SOURCES
-  test_moments.cpp test_simd_pack.cpp test_conservation.cpp test_couette.cpp test_poiseuille.cpp
+  test_moments.cpp test_conservation.cpp test_couette.cpp test_poiseuille.cpp
   test_stokes_layer.cpp test_trt.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_scene.cpp)
 rbc_add_test(test_scene SOURCES test_scene.cpp test_cli.cpp)

@@ -74,7 +74,7 @@ TEST(Cli, RunWritesTheRunDirectory) {
   const std::string ts = slurp(dir / "timeseries.csv");
   EXPECT_EQ(ts.substr(0, ts.find('\n')), "t,gamma_dot,wall_stress");
   const std::string js = slurp(dir / "summary.json");
-  for (const char* k : {"\"backend\":\"reference\"", "\"threads\":1", "\"steps\":", "\"wall_seconds\":", "\"mlups\":",
+  for (const char* k : {"\"backend\":\"cpu\"", "\"threads\":1", "\"steps\":", "\"wall_seconds\":", "\"mlups\":",
                         "\"stages\":[", "\"gamma_dot0\":", "\"Ma_wall\":", "\"steps_per_period\":"})
     EXPECT_NE(js.find(k), std::string::npos) << k << " in " << js;
   // phase_seconds (core/run/phase_clock.hpp): the loop's phases add up to the run's wall time

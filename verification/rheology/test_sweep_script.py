@@ -149,9 +149,9 @@ class SweepScript(unittest.TestCase):
         self.assertEqual(len(c), 2, c)
         self.assertEqual(c[0], ["run", "default", "--set", "cells.Ca0=0.05", "--set", "shear.f_in=0.5", "--set",
                                 "cells.phi=0.11", "--set", "shear.t_end=24.0", "--set", "output.checkpoint_interval=2.0",
-                                "--overwrite", "--backend", "reference", "--threads", "0", "--out",
+                                "--overwrite", "--backend", "cpu", "--threads", "0", "--out",
                                 os.path.join(out, NAMES[0])])
-        self.assertEqual(c[1], ["resume", os.path.join(out, NAMES[1]), "--backend", "reference", "--threads", "0"])
+        self.assertEqual(c[1], ["resume", os.path.join(out, NAMES[1]), "--backend", "cpu", "--threads", "0"])
         self.assertTrue(os.path.exists(os.path.join(out, NAMES[0], "summary.json")))
         self.assertIn("task 2 %s: done" % NAMES[2], self.task(out, 2).stdout)
         p = self.task(out, 3, SLURM_CPUS_PER_TASK="4")  # threads from Slurm's allocation

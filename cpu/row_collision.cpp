@@ -2,16 +2,16 @@
 // (core/platform.hpp explains why).
 #define RBC_FORCE_INLINE_CORE 1
 
-#include "reference/row_collision.hpp"
+#include "cpu/row_collision.hpp"
 
 #include "core/lbm/collision.hpp"
-#include "reference/simd_pack.hpp"
+#include "cpu/simd_pack.hpp"
 
 #include <immintrin.h>
 
 #include <cstdint>
 
-namespace rbc::reference {
+namespace rbc::cpu {
 
 namespace {
 using d3q19::Q;
@@ -96,4 +96,4 @@ void collide_row(const RowCollision& r, bool force) {
   for (int i = 0; i < Q; ++i) stream_row(r.fout + static_cast<std::size_t>(i) * r.nx, r.out + i * r.N, r.nx);
 }
 
-}  // namespace rbc::reference
+}  // namespace rbc::cpu

@@ -1,10 +1,10 @@
 #pragma once
 // Allocator that aligns arrays to 64-byte cache lines, so the lattice rows start on a line and
-// whole-vector non-temporal stores (reference/simd_pack.hpp) can be used.
+// whole-vector non-temporal stores (cpu/simd_pack.hpp) can be used.
 #include <cstddef>
 #include <new>
 
-namespace rbc::reference {
+namespace rbc::cpu {
 
 template <class T>
 struct CacheLineAllocator {
@@ -19,4 +19,4 @@ struct CacheLineAllocator {
   bool operator==(const CacheLineAllocator<U>&) const { return true; }
 };
 
-}  // namespace rbc::reference
+}  // namespace rbc::cpu

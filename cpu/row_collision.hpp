@@ -6,7 +6,7 @@
 // on which one runs (verification/lbm/test_simd_pack.cpp).
 #include <cstddef>
 
-namespace rbc::reference {
+namespace rbc::cpu {
 
 struct RowCollision {
   const double* fin[19];  // streamed populations of direction i: fin[i][x], x = 0..nx-1
@@ -26,4 +26,4 @@ struct RowCollision {
 
 void collide_row(const RowCollision& r, bool force);
 
-}  // namespace rbc::reference
+}  // namespace rbc::cpu

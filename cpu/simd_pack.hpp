@@ -8,7 +8,7 @@
 #include <cstring>
 
 
-namespace rbc::reference {
+namespace rbc::cpu {
 
 typedef double Pack4 __attribute__((vector_size(32)));
 inline constexpr int kPackWidth = 4;
@@ -20,7 +20,7 @@ inline Pack4 load_pack(const double* p) {
 }
 inline void store_pack(double* p, Pack4 v) { std::memcpy(p, &v, sizeof v); }
 
-// Orders the non-temporal stores of reference/row_collision.cpp (stream_row) before the
+// Orders the non-temporal stores of cpu/row_collision.cpp (stream_row) before the
 // threads meet at the step's barrier.
 inline void stream_fence() { _mm_sfence(); }
 
@@ -30,4 +30,4 @@ inline Pack4 load_value(const double* p, Pack4) { return load_pack(p); }
 inline void store_value(double* p, double v) { *p = v; }
 inline void store_value(double* p, Pack4 v) { store_pack(p, v); }
 
-}  // namespace rbc::reference
+}  // namespace rbc::cpu

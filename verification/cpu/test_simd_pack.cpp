@@ -1,19 +1,19 @@
-// The reference row loop collides 4 nodes at once through a SIMD pack (reference/simd_pack.hpp).
+// The fast CPU backend's row loop collides 4 nodes at once through a SIMD pack (cpu/simd_pack.hpp).
 // The core function is the same and the arithmetic is element-wise IEEE double, so each lane
-// must equal the scalar call bit for bit: the GPU (scalar) and the reference then agree.
+// must equal the scalar call bit for bit: the fast CPU backend, the reference and the GPU then agree.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
 #include "core/lbm/collision.hpp"
-#include "reference/row_collision.hpp"
-#include "reference/simd_pack.hpp"
+#include "cpu/row_collision.hpp"
+#include "cpu/simd_pack.hpp"
 
 #include <vector>
 
 using namespace rbc;
-using rbc::reference::Pack4;
+using rbc::cpu::Pack4;
 
 TEST(LbmSimdPack, PackedCollisionEqualsScalarBitForBit) {
   std::mt19937_64 rng(42);
@@ -68,7 +68,7 @@ TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
       for (double& v : fin) v = U(rng);
       for (double& v : tau) v = T(rng);
       for (double& v : F) v = force ? G(rng) : 0.0;
-      reference::RowCollision r{};
+      cpu::RowCollision r{};
       for (int i = 0; i < d3q19::Q; ++i) r.fin[i] = fin.data() + i * nx;
       r.fout = fout.data();
       r.nx = nx;
@@ -86,7 +86,7 @@ TEST(LbmSimdPack, RowCollisionEqualsScalarCoreBitForBit) {
         r.uy = m.data() + 2 * nx;
         r.uz = m.data() + 3 * nx;
       }
-      reference::collide_row(r, force == 1);
+      cpu::collide_row(r, force == 1);
       for (int x = 0; x < nx; ++x) {
         double f[d3q19::Q];
         for (int i = 0; i < d3q19::Q; ++i) f[i] = fin[i * nx + x];
