@@ -3,7 +3,6 @@
 // oscillatory runs (docs/method/04-rheology-analysis.md; paper sec. II.C, appendices D and E).
 // Several run dirs with different f_in form a frequency sweep: power law eta'' ~ f_in^n at low
 // f_in and the six panels of the paper's frequency figure.
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +26,7 @@
 #include "core/analysis/rheology_analysis.hpp"
 #include "core/analysis/seen_shear_rate.hpp"
 #include "core/input_error.hpp"
+#include "core/scene/scene.hpp"
 #include "core/io/crc32c.hpp"
 #include "core/run/provenance.hpp"
 
@@ -74,23 +74,16 @@ Job load(const std::string& path, const Opts& o) {
     csv = (fs::path(path) / "timeseries.csv").string();
     if (!fs::exists(csv)) throw InputError("run directory '" + path + "': no timeseries.csv");
     const fs::path scene = fs::path(path) / "scene.toml";
-    if (fs::exists(scene)) {
-      toml::table t;
-      try {
-        t = toml::parse_file(scene.string());
-      } catch (const toml::parse_error& e) {
-        throw InputError(scene.string() + ": " + std::string(e.description()));
-      }
-      j.info.mode = t["shear"]["mode"].value_or(std::string("oscillatory"));
-      scene_f_in = t["shear"]["f_in"].value_or(0.0);
-      j.info.scene_name = t["name"].value_or(std::string());
-      j.info.phi = t["cells"]["phi"].value_or(an::kNaN);
-      j.info.Ca0 = t["cells"]["Ca0"].value_or(an::kNaN);
-      j.info.lambda = t["cells"]["lambda"].value_or(an::kNaN);
-      j.Re = t["fluid"]["Re"].value_or(an::kNaN);
-      j.H = t["domain"]["H"].value_or(an::kNaN);
-      if (j.info.mode != "oscillatory" && j.info.mode != "steady")
-        throw InputError(scene.string() + ": [shear] mode = '" + j.info.mode + "', expected oscillatory or steady");
+    if (fs::exists(scene)) {  // through the scene loader: its checks and the schema's defaults
+      const scene::Scene sc = scene::load_scene(scene.string());
+      j.info.mode = sc.mode;
+      scene_f_in = sc.f_in;
+      j.info.scene_name = sc.name;
+      j.info.phi = sc.phi;
+      j.info.Ca0 = sc.Ca0;
+      j.info.lambda = sc.lambda;
+      j.Re = sc.Re;
+      j.H = sc.H;
     }
     j.dir = path;
     j.run_path = path;

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 #include <toml++/toml.h>
 
 #include "core/input_error.hpp"
@@ -187,49 +189,21 @@ Scene load_scene_text(const std::string& text, const std::string& source,
     }
   }
 
+  // Every key of the schema sets its Scene member: the value given, else the schema's default.
   Scene sc;
   sc.name = name;
-  sc.a0_nodes = static_cast<int>(get<int64_t>(root, "domain", "a0_nodes"));
-  sc.H = get<double>(root, "domain", "H");
-  sc.Lx = get<double>(root, "domain", "Lx");
-  sc.Lz = get<double>(root, "domain", "Lz");
-  sc.Re = get<double>(root, "fluid", "Re");
-  sc.tau0 = get<double>(root, "fluid", "tau0");
-  sc.collision = get<std::string>(root, "fluid", "collision");
-  sc.Lambda = get<double>(root, "fluid", "Lambda");
-  sc.mode = get<std::string>(root, "shear", "mode");
-  sc.f_in = get<double>(root, "shear", "f_in");
-  sc.t_end = get<double>(root, "shear", "t_end");
-  sc.samples_per_period = static_cast<int>(get<int64_t>(root, "shear", "samples_per_period"));
-  sc.sample_interval = get<double>(root, "shear", "sample_interval");
-  sc.pre_shear = get<double>(root, "shear", "pre_shear");
-  sc.count = static_cast<int>(get<int64_t>(root, "cells", "count"));
-  sc.phi = get<double>(root, "cells", "phi");
-  sc.placement = get<std::string>(root, "cells", "placement");
-  sc.wall_spreading = get<std::string>(root, "cells", "wall_spreading");
-  sc.seed = static_cast<int>(get<int64_t>(root, "cells", "seed"));
-  sc.packing_seconds = get<double>(root, "cells", "packing_seconds");
-  sc.x = get<double>(root, "cells", "x");
-  sc.y = get<double>(root, "cells", "y");
-  sc.z = get<double>(root, "cells", "z");
-  sc.tilt = get<double>(root, "cells", "tilt");
-  sc.integrator = get<std::string>(root, "cells", "integrator");
-  sc.volume_constraint = get<bool>(root, "cells", "volume_constraint");
-  sc.indicator_bound = get<double>(root, "cells", "indicator_bound");
-  sc.shape = get<std::string>(root, "cells", "shape");
-  sc.mesh_level = static_cast<int>(get<int64_t>(root, "cells", "mesh_level"));
-  sc.law = get<std::string>(root, "cells", "law");
-  sc.C = get<double>(root, "cells", "C");
-  sc.Ca0 = get<double>(root, "cells", "Ca0");
-  sc.lambda = get<double>(root, "cells", "lambda");
-  sc.kb = get<double>(root, "cells", "kb");
-  sc.Gs = get<double>(root, "cells", "Gs");
-  sc.a0 = get<double>(root, "cells", "a0");
-  sc.spreading = get<std::string>(root, "gpu", "spreading");
-  sc.vtk = get<bool>(root, "output", "vtk");
-  sc.vtk_interval = get<double>(root, "output", "vtk_interval");
-  sc.progress_seconds = get<double>(root, "output", "progress_seconds");
-  sc.checkpoint_interval = get<double>(root, "output", "checkpoint_interval");
+  for (const KeySpec& k : schema()) {
+    const char *sec = k.section.c_str(), *key = k.key.c_str();
+    std::visit(
+        [&](auto Scene::*m) {
+          using T = std::remove_reference_t<decltype(sc.*m)>;
+          if constexpr (std::is_same_v<T, int>)
+            sc.*m = static_cast<int>(get<int64_t>(root, sec, key));
+          else
+            sc.*m = get<T>(root, sec, key);
+        },
+        k.member);
+  }
   return sc;
 }
 
@@ -258,25 +232,28 @@ std::string toml_real(double v) {
 
 std::string Scene::to_toml() const {
   std::ostringstream o;
-  auto R = toml_real;
-  auto q = [](const std::string& s) { return "\"" + s + "\""; };
   o << "# resolved scene (every key, defaults filled in); rbcrheo run accepts this file as is\n";
-  o << "name = " << q(name) << "\n";
-  o << "[domain]\na0_nodes = " << a0_nodes << "\nH = " << R(H) << "\nLx = " << R(Lx) << "\nLz = " << R(Lz) << "\n";
-  o << "[fluid]\nRe = " << R(Re) << "\ntau0 = " << R(tau0) << "\ncollision = " << q(collision)
-    << "\nLambda = " << R(Lambda) << "\n";
-  o << "[shear]\nmode = " << q(mode) << "\nf_in = " << R(f_in) << "\nt_end = " << R(t_end)
-    << "\nsamples_per_period = " << samples_per_period << "\nsample_interval = " << R(sample_interval) << "\npre_shear = " << R(pre_shear) << "\n";
-  o << "[cells]\ncount = " << count << "\nphi = " << R(phi) << "\nwall_spreading = " << q(wall_spreading) << "\nplacement = " << q(placement)
-    << "\nseed = " << seed << "\npacking_seconds = " << R(packing_seconds) << "\nx = " << R(x) << "\ny = " << R(y) << "\nz = " << R(z)
-    << "\ntilt = " << R(tilt) << "\nintegrator = " << q(integrator)
-    << "\nvolume_constraint = " << (volume_constraint ? "true" : "false")
-    << "\nindicator_bound = " << R(indicator_bound) << "\nshape = " << q(shape) << "\nmesh_level = " << mesh_level
-    << "\nlaw = " << q(law) << "\nC = " << R(C) << "\nCa0 = " << R(Ca0) << "\nlambda = " << R(lambda) << "\nkb = " << R(kb)
-    << "\nGs = " << R(Gs) << "\na0 = " << R(a0) << "\n";
-  o << "[gpu]\nspreading = " << q(spreading) << "\n";
-  o << "[output]\nvtk = " << (vtk ? "true" : "false") << "\nvtk_interval = " << R(vtk_interval)
-    << "\nprogress_seconds = " << R(progress_seconds) << "\ncheckpoint_interval = " << R(checkpoint_interval) << "\n";
+  o << "name = \"" << name << "\"\n";
+  std::string section;
+  for (const KeySpec& k : schema()) {  // in the schema's order, one [section] header each
+    if (k.section != section) o << "[" << (section = k.section) << "]\n";
+    o << k.key << " = ";
+    std::visit(
+        [&](auto Scene::*m) {
+          const auto& v = this->*m;
+          using T = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
+          if constexpr (std::is_same_v<T, double>)
+            o << toml_real(v);
+          else if constexpr (std::is_same_v<T, std::string>)
+            o << '"' << v << '"';
+          else if constexpr (std::is_same_v<T, bool>)
+            o << (v ? "true" : "false");
+          else
+            o << v;
+        },
+        k.member);
+    o << "\n";
+  }
   return o.str();
 }
 

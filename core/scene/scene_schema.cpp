@@ -9,102 +9,102 @@ namespace rbc::scene {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-KeySpec real(const char* s, const char* k, const char* unit, const char* def, double lo, bool lo_open,
-             double hi, bool hi_open, const char* doc) {
-  KeySpec r{s, k, KeyType::real, unit, def, lo, hi, lo_open, hi_open, {}, doc};
+KeySpec real(const char* s, const char* k, double Scene::*m, const char* unit, const char* def, double lo,
+             bool lo_open, double hi, bool hi_open, const char* doc) {
+  KeySpec r{s, k, KeyType::real, unit, def, lo, hi, lo_open, hi_open, {}, doc, m};
   return r;
 }
-KeySpec integer(const char* s, const char* k, const char* unit, const char* def, double lo, double hi,
+KeySpec integer(const char* s, const char* k, int Scene::*m, const char* unit, const char* def, double lo, double hi,
                 const char* doc) {
-  KeySpec r{s, k, KeyType::integer, unit, def, lo, hi, false, false, {}, doc};
+  KeySpec r{s, k, KeyType::integer, unit, def, lo, hi, false, false, {}, doc, m};
   return r;
 }
-KeySpec text(const char* s, const char* k, const char* def, std::vector<std::string> choices,
+KeySpec text(const char* s, const char* k, std::string Scene::*m, const char* def, std::vector<std::string> choices,
              const char* doc) {
-  KeySpec r{s, k, KeyType::text, "-", def, 0, 0, false, false, std::move(choices), doc};
+  KeySpec r{s, k, KeyType::text, "-", def, 0, 0, false, false, std::move(choices), doc, m};
   return r;
 }
-KeySpec boolean(const char* s, const char* k, const char* def, const char* doc) {
-  KeySpec r{s, k, KeyType::boolean, "-", def, 0, 0, false, false, {}, doc};
+KeySpec boolean(const char* s, const char* k, bool Scene::*m, const char* def, const char* doc) {
+  KeySpec r{s, k, KeyType::boolean, "-", def, 0, 0, false, false, {}, doc, m};
   return r;
 }
 
 std::vector<KeySpec> build() {
   return {
       // [domain] geometry in units of the cell radius a0 (paper II.A: 16 x 10 x 16 a0, 16 nodes/a0)
-      integer("domain", "a0_nodes", "nodes", "8", 2, 64, "lattice nodes per cell radius a0 (resolution)"),
-      real("domain", "H", "a0", "10.0", 0, true, 200, false, "wall-to-wall distance (walls at y = +-H/2)"),
-      real("domain", "Lx", "a0", "16.0", 0, true, 200, false, "span-wise (x, periodic) box length"),
-      real("domain", "Lz", "a0", "16.0", 0, true, 200, false, "stream-wise (z, periodic) box length"),
+      integer("domain", "a0_nodes", &Scene::a0_nodes, "nodes", "8", 2, 64, "lattice nodes per cell radius a0 (resolution)"),
+      real("domain", "H", &Scene::H, "a0", "10.0", 0, true, 200, false, "wall-to-wall distance (walls at y = +-H/2)"),
+      real("domain", "Lx", &Scene::Lx, "a0", "16.0", 0, true, 200, false, "span-wise (x, periodic) box length"),
+      real("domain", "Lz", &Scene::Lz, "a0", "16.0", 0, true, 200, false, "stream-wise (z, periodic) box length"),
       // [fluid]
-      real("fluid", "Re", "-", "0.2", 0, true, 100, false, "Reynolds number rho gamma_dot0 a0^2 / mu0"),
-      real("fluid", "tau0", "-", "1.0", 0.505, false, 20, false,
+      real("fluid", "Re", &Scene::Re, "-", "0.2", 0, true, 100, false, "Reynolds number rho gamma_dot0 a0^2 / mu0"),
+      real("fluid", "tau0", &Scene::tau0, "-", "1.0", 0.505, false, 20, false,
            "relaxation time of the outer fluid (lattice units; tau+ with TRT); nu0 = (tau0 - 1/2)/3"),
-      text("fluid", "collision", "\"bgk\"", {"bgk", "trt"},
+      text("fluid", "collision", &Scene::collision, "\"bgk\"", {"bgk", "trt"},
            "collision operator: BGK (the paper's) or two-relaxation-time TRT (docs/method/01-lattice-boltzmann.md)"),
-      real("fluid", "Lambda", "-", "0.1875", 0, true, 100, false,
+      real("fluid", "Lambda", &Scene::Lambda, "-", "0.1875", 0, true, 100, false,
            "TRT magic parameter (tau+ - 1/2)(tau- - 1/2), held fixed under viscosity contrast; 3/16 puts bounce-back "
            "walls half-way at every tau (trt only)"),
       // [shear]
-      text("shear", "mode", "\"oscillatory\"", {"oscillatory", "steady"},
+      text("shear", "mode", &Scene::mode, "\"oscillatory\"", {"oscillatory", "steady"},
            "wall motion: gamma_dot(t) = gamma_dot0 cos(2 pi f t), or constant gamma_dot0"),
-      real("shear", "f_in", "-", "0.1", 0, true, 100, false, "input frequency f / gamma_dot0 (oscillatory)"),
-      real("shear", "t_end", "strain", "100.0", 0, true, 1e7, false, "run length in strain gamma_dot0 t"),
-      integer("shear", "samples_per_period", "-", "100", 4, 100000,
+      real("shear", "f_in", &Scene::f_in, "-", "0.1", 0, true, 100, false, "input frequency f / gamma_dot0 (oscillatory)"),
+      real("shear", "t_end", &Scene::t_end, "strain", "100.0", 0, true, 1e7, false, "run length in strain gamma_dot0 t"),
+      integer("shear", "samples_per_period", &Scene::samples_per_period, "-", "100", 4, 100000,
               "time-series rows per oscillation period (oscillatory)"),
-      real("shear", "sample_interval", "strain", "0.1", 0, true, 1e6, false,
+      real("shear", "sample_interval", &Scene::sample_interval, "strain", "0.1", 0, true, 1e6, false,
            "strain between time-series rows (steady)"),
-      real("shear", "pre_shear", "strain", "0.0", 0, false, 1e7, false,
+      real("shear", "pre_shear", &Scene::pre_shear, "strain", "0.0", 0, false, 1e7, false,
            "steady shear at gamma_dot0 before the oscillation (paper II.C: gamma_dot0 t >= 40); time is reset to 0 "
            "where the oscillation starts, its rows have t < 0 (oscillatory)"),
       // [cells] (paper II.A; stages land with the membrane and coupling issues)
-      integer("cells", "count", "-", "0", 0, 100000,
+      integer("cells", "count", &Scene::count, "-", "0", 0, 100000,
               "number of cells; 0 = cell-free, 1: placed at x, y, z, > 1: on a lattice (not with phi)"),
-      real("cells", "phi", "-", "0.0", 0, false, 0.6, false,
+      real("cells", "phi", &Scene::phi, "-", "0.0", 0, false, 0.6, false,
            "volume fraction; > 0 places round(phi V_box / V_cell) cells on a lattice (not with count)"),
-      text("cells", "wall_spreading", "\"adjoint\"", {"adjoint", "mirror"},
+      text("cells", "wall_spreading", &Scene::wall_spreading, "\"adjoint\"", {"adjoint", "mirror"},
            "spreading within 2 spacings of a wall: the transpose of the interpolation (force and torque of fluid "
            "plus walls exact), or the older mirror rule (docs/method/03-immersed-boundary.md)"),
-      text("cells", "placement", "\"lattice\"", {"lattice", "random"},
+      text("cells", "placement", &Scene::placement, "\"lattice\"", {"lattice", "random"},
            "several cells: parallel cells on a regular lattice, or random positions and orientations packed by "
            "Monte-Carlo compression (docs/method/08-dense-packing.md); both keep 2 dx between membranes"),
-      integer("cells", "seed", "-", "1", 0, 2147483647, "seed of the random placement (same seed, same placement)"),
-      real("cells", "packing_seconds", "s", "60.0", 0, true, 86400, false,
+      integer("cells", "seed", &Scene::seed, "-", "1", 0, 2147483647, "seed of the random placement (same seed, same placement)"),
+      real("cells", "packing_seconds", &Scene::packing_seconds, "s", "60.0", 0, true, 86400, false,
            "CPU seconds the random placement may take before it gives up (exit 2 with the largest phi reached)"),
-      real("cells", "x", "a0", "0.0", -100, false, 100, false,
+      real("cells", "x", &Scene::x, "a0", "0.0", -100, false, 100, false,
            "centre of a single cell (count = 1), span-wise, from the box centre"),
-      real("cells", "y", "a0", "0.0", -100, false, 100, false,
+      real("cells", "y", &Scene::y, "a0", "0.0", -100, false, 100, false,
            "centre of a single cell (count = 1), wall-normal, from the mid-plane"),
-      real("cells", "z", "a0", "0.0", -100, false, 100, false,
+      real("cells", "z", &Scene::z, "a0", "0.0", -100, false, 100, false,
            "centre of a single cell (count = 1), stream-wise, from the box centre"),
-      real("cells", "tilt", "deg", "0.0", -180, false, 180, false,
+      real("cells", "tilt", &Scene::tilt, "deg", "0.0", -180, false, 180, false,
            "rotation of every cell about x through its centre (shear plane); RBC axis starts along y"),
-      text("cells", "integrator", "\"rk4\"", {"rk4", "euler"}, "membrane node update (paper: explicit RK4)"),
-      boolean("cells", "volume_constraint", "true", "restore each cell's volume every step (Freund 2007)"),
-      real("cells", "indicator_bound", "dx", "0.1", 0, true, 1, false,
+      text("cells", "integrator", &Scene::integrator, "\"rk4\"", {"rk4", "euler"}, "membrane node update (paper: explicit RK4)"),
+      boolean("cells", "volume_constraint", &Scene::volume_constraint, "true", "restore each cell's volume every step (Freund 2007)"),
+      real("cells", "indicator_bound", &Scene::indicator_bound, "dx", "0.1", 0, true, 1, false,
            "largest membrane displacement between viscosity-indicator updates"),
-      text("cells", "shape", "\"rbc\"", {"rbc", "rbc_thin", "sphere"},
+      text("cells", "shape", &Scene::shape, "\"rbc\"", {"rbc", "rbc_thin", "sphere"},
            "reference shape: rbc = classical Evans-Fung biconcave cell (max thickness 0.656 a0, the "
            "volume the paper's cell counts imply), rbc_thin = the same scaled to the printed a0/2, or sphere"),
-      integer("cells", "mesh_level", "-", "4", 0, 5, "icosahedral subdivision level (4: 5,120 elements)"),
-      text("cells", "law", "\"skalak\"", {"skalak", "neo-hookean"}, "membrane constitutive law"),
-      real("cells", "C", "-", "100.0", 0, false, 1e4, false, "Skalak area-dilation coefficient"),
-      real("cells", "Ca0", "-", "0.05", 0, true, 10, false, "capillary number mu0 gamma_dot0 a0 / Gs"),
-      real("cells", "lambda", "-", "5.0", 0.01, false, 100, false, "viscosity ratio mu1 / mu0"),
-      real("cells", "kb", "J", "5e-19", 0, false, 1e-15, false, "bending modulus (Li et al. 2005)"),
-      real("cells", "Gs", "N/m", "4e-6", 0, true, 1, false, "surface shear modulus (converts kb)"),
-      real("cells", "a0", "m", "4e-6", 0, true, 1, false, "cell radius (converts kb)"),
+      integer("cells", "mesh_level", &Scene::mesh_level, "-", "4", 0, 5, "icosahedral subdivision level (4: 5,120 elements)"),
+      text("cells", "law", &Scene::law, "\"skalak\"", {"skalak", "neo-hookean"}, "membrane constitutive law"),
+      real("cells", "C", &Scene::C, "-", "100.0", 0, false, 1e4, false, "Skalak area-dilation coefficient"),
+      real("cells", "Ca0", &Scene::Ca0, "-", "0.05", 0, true, 10, false, "capillary number mu0 gamma_dot0 a0 / Gs"),
+      real("cells", "lambda", &Scene::lambda, "-", "5.0", 0.01, false, 100, false, "viscosity ratio mu1 / mu0"),
+      real("cells", "kb", &Scene::kb, "J", "5e-19", 0, false, 1e-15, false, "bending modulus (Li et al. 2005)"),
+      real("cells", "Gs", &Scene::Gs, "N/m", "4e-6", 0, true, 1, false, "surface shear modulus (converts kb)"),
+      real("cells", "a0", &Scene::a0, "m", "4e-6", 0, true, 1, false, "cell radius (converts kb)"),
       // [gpu] implementation choices of the CUDA backend (no effect on the physics)
-      text("gpu", "spreading", "\"tiled\"", {"gather", "atomic", "tiled"},
+      text("gpu", "spreading", &Scene::spreading, "\"tiled\"", {"gather", "atomic", "tiled"},
            "--backend gpu: shared-memory tiles (fastest), sorted gather, or integer atomics; all three add "
            "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
       // [output]
-      boolean("output", "vtk", "true", "write VTK XML fields (ParaView) at the end of the run"),
-      real("output", "vtk_interval", "strain", "0.0", 0, false, 1e7, false,
+      boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML fields (ParaView) at the end of the run"),
+      real("output", "vtk_interval", &Scene::vtk_interval, "strain", "0.0", 0, false, 1e7, false,
            "strain between VTK snapshots; 0 = final snapshot only"),
-      real("output", "progress_seconds", "s", "2.0", 0, true, 3600, false,
+      real("output", "progress_seconds", &Scene::progress_seconds, "s", "2.0", 0, true, 3600, false,
            "wall-clock seconds between progress lines"),
-      real("output", "checkpoint_interval", "strain", "0.0", 0, false, 1e7, false,
+      real("output", "checkpoint_interval", &Scene::checkpoint_interval, "strain", "0.0", 0, false, 1e7, false,
            "strain between checkpoints (checkpoint.bin; rbcrheo resume DIR continues bit for bit); 0 = none"),
   };
 }

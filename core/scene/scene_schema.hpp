@@ -1,9 +1,13 @@
 #pragma once
-// The scene schema: every key a scene may set, with its section, type, unit, default and
-// allowed range. Parsing, validation, `rbcrheo info`, the resolved scene.toml and
-// docs/scenes.md are all generated from this one table (docs/scenes.md).
+// The scene schema: every key a scene may set, with its section, type, unit, default, allowed
+// range and the Scene member it sets. Parsing, validation, the defaults, `rbcrheo info --keys`,
+// the resolved scene.toml and docs/scenes.md are all generated from this one table: a new key
+// is a Scene member and one entry here (docs/scenes.md).
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "core/scene/scene.hpp"
 
 namespace rbc::scene {
 
@@ -18,6 +22,7 @@ struct KeySpec {
   bool min_open = false, max_open = false;
   std::vector<std::string> choices;  // allowed values (text)
   std::string doc;
+  std::variant<double Scene::*, int Scene::*, std::string Scene::*, bool Scene::*> member;  // the field it sets
   std::string full() const { return section + "." + key; }
   std::string range_text() const;  // e.g. "(0.5, 20]" or "one of: steady, oscillatory"
 };

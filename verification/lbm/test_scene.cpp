@@ -2,6 +2,9 @@
 // key, the value and the allowed range; units derived as in core/scene/units.hpp.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <variant>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -34,6 +37,25 @@ TEST(Scene, DefaultsFillEveryKey) {
   EXPECT_EQ(s.mode, "oscillatory");
   EXPECT_DOUBLE_EQ(s.C, 100.0);
   EXPECT_DOUBLE_EQ(s.kb, 5e-19);
+}
+
+// One key table (core/scene/scene_schema.hpp) sets every Scene member: an empty scene parses to
+// the struct's own defaults, member by member, and the table binds every key to a distinct member
+// (so a key added to the struct but not to the table, or bound twice, is caught here).
+TEST(Scene, TheKeyTableBindsEveryMemberOnceWithTheStructsDefaults) {
+  const scene::Scene parsed = scene::load_scene_text("", "empty.toml"), built{};
+  EXPECT_EQ(parsed.to_toml(), [&] {
+    scene::Scene b = built;
+    b.name = parsed.name;
+    return b.to_toml();
+  }());
+  const scene::Scene probe{};
+  std::set<const void*> members;
+  for (const auto& k : scene::schema())
+    std::visit([&](auto scene::Scene::*m) { members.insert(&(probe.*m)); }, k.member);
+  std::set<std::ptrdiff_t> offsets;
+  for (const void* p : members) offsets.insert(static_cast<const char*>(p) - reinterpret_cast<const char*>(&probe));
+  EXPECT_EQ(offsets.size(), scene::schema().size()) << "two keys bind the same Scene member";
 }
 
 TEST(Scene, UnknownKeySuggestsNearest) {
