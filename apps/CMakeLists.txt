@@ -1,6 +1,5 @@
 # rbcrheo: the command-line program. One file per sub-command (cmd_*.cpp).
-file(GLOB RBC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(rbcrheo ${RBC_APP_SOURCES})
+add_executable(rbcrheo backend_factory.cpp cmd_analyze.cpp cmd_compare.cpp cmd_info.cpp cmd_mesh.cpp cmd_run.cpp main.cpp)
 target_link_libraries(rbcrheo PRIVATE rbc_reference CLI11::CLI11)
 if(RBC_HAVE_FAST_CPU)
   target_link_libraries(rbcrheo PRIVATE rbc_cpu)

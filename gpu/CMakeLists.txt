@@ -1,8 +1,9 @@
 # rbc_gpu: the CUDA solver. Kernels call the same core/ physics as reference/.
 # Verification build (RBC_VERIFY=ON): --fmad=false, so device arithmetic rounds exactly like
 # the host's (-ffp-contract=off) and GPU == reference to 0 ULP (docs/gpu.md).
-file(GLOB RBC_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cu ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rbc_gpu STATIC ${RBC_GPU_SOURCES})
+add_library(rbc_gpu STATIC
+  device_cell_system.cu device_fixed_scale.cu gpu_ibm.cu gpu_indicator.cu gpu_lbm_solver.cu gpu_membrane.cu
+  gpu_observables.cu gpu_tiled_spreading.cu)
 target_link_libraries(rbc_gpu PUBLIC rbc_core rbc_reference)
 target_include_directories(rbc_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rbc_gpu PUBLIC RBC_HAVE_CUDA=1)
