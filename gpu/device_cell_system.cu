@@ -5,6 +5,7 @@
 #include <climits>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
@@ -300,6 +301,16 @@ run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpe
   d.membrane.element_diagnostics(d.x_a0.data(), d.nc);
   const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
   return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
+}
+
+membrane::MembraneSnapshot DeviceCellSystem::membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) {
+  Impl& d = *d_;
+  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
+  std::vector<Vec3> X, v;
+  d.X.download(X);
+  d.v.download(v);
+  return membrane::make_membrane_snapshot(d.membrane.reference(), d.membrane.parameters(), d.a0, std::move(X),
+                                          std::move(v));
 }
 
 WallExchange DeviceCellSystem::wall_force() const {

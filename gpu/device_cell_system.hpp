@@ -51,6 +51,8 @@ class DeviceCellSystem final : public run::CellStages {
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override;
   std::vector<Vec3> node_positions() const override { return nodes(); }
+  // Velocities interpolated on the device; positions and velocities downloaded (synchronises).
+  membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) override;
   void save_state(FluidSolver& fluid, std::ostream& out) override;
   void restore_state(FluidSolver& fluid, std::istream& in) override;
 

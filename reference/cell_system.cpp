@@ -132,6 +132,11 @@ bool CellSystem::update_viscosity(FluidSolver& fluid) {
   return true;
 }
 run::CellObservables CellSystem::observe(FluidSolver&, const WallSpeeds& walls) { return observe(u_, walls); }
+membrane::MembraneSnapshot CellSystem::membrane_snapshot(FluidSolver&, const WallSpeeds& walls) {
+  std::vector<Vec3> v;
+  interpolate_velocities(u_, g_, walls, X_, v);  // u_ of the last advect, as observe
+  return membrane::make_membrane_snapshot(mech_.reference(), mech_.parameters(), a0_, X_, std::move(v));
+}
 
 void CellSystem::save_state(FluidSolver&, std::ostream& out) {
   io::write_vector(out, X_);

@@ -44,6 +44,7 @@ class CellSystem final : public run::CellStages {
   std::vector<std::string> stage_lines() const override;
   double indicator_updates() const override { return indicator_updates_; }
   std::vector<Vec3> node_positions() const override { return X_; }
+  membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) override;
   void save_state(FluidSolver& fluid, std::ostream& out) override;
   void restore_state(FluidSolver& fluid, std::istream& in) override;
 

@@ -41,10 +41,11 @@ void write_vti(const std::string& path, const Grid& g, double a0, const std::vec
   file.commit();
 }
 
-void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots) {
+void write_pvd(const std::string& path, const std::vector<PvdDataSet>& sets) {
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, f] : snapshots) pvd << "<DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
+  for (const auto& d : sets)
+    pvd << "<DataSet timestep=\"" << d.time << "\" part=\"" << d.part << "\" file=\"" << d.file << "\"/>\n";
   pvd << "</Collection>\n</VTKFile>\n";
   write_file_atomic(path, pvd.str());
 }

@@ -18,7 +18,13 @@ struct VtkField {
 
 void write_vti(const std::string& path, const Grid& g, double a0_nodes, const std::vector<VtkField>& fields);
 
-// The collection (.pvd) of the snapshots so far: (time, file name relative to the .pvd).
-void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots);
+// The collection (.pvd) of the snapshots so far. A time step may hold several files, each its own
+// part (ParaView shows the parts of one time step together: the fluid's .vti and the cells' .vtp).
+struct PvdDataSet {
+  double time;       // strain
+  int part;          // 0: fluid, 1: membranes
+  std::string file;  // relative to the .pvd
+};
+void write_pvd(const std::string& path, const std::vector<PvdDataSet>& sets);
 
 }  // namespace rbc::io

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/lbm/fluid_solver.hpp"
+#include "core/membrane/membrane_snapshot.hpp"
 #include "core/vec3.hpp"
 
 namespace rbc::run {
@@ -47,6 +48,11 @@ class CellStages {
   // All cells' membrane node positions (lattice units, unwrapped; cell c's nodes at
   // [c n, (c+1) n)), for the host-side profiles of core/cells/wall_layer.hpp. The GPU downloads.
   virtual std::vector<Vec3> node_positions() const = 0;
+  // The membranes for a VTK snapshot (core/io/membrane_vtp.hpp), between steps: the node
+  // positions, their velocities interpolated from the fluid's current velocity with these walls
+  // (as observe does), and per element J_s, T1, T_iso from membrane::make_membrane_snapshot on
+  // the host. The GPU downloads positions and velocities, so both backends write the same bytes.
+  virtual membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) = 0;
   // Checkpoints (core/run/checkpoint.hpp), taken between steps: what a resumed run needs to go on
   // bit for bit -- the node positions, those of the last indicator rebuild, the rebuild count,
   // and the force field last spread onto the fluid (it enters the velocity of the current time).

@@ -25,6 +25,7 @@
 #include "core/input_error.hpp"
 #include "core/io/append_file.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/membrane_vtp.hpp"
 #include "core/io/vtk_writer.hpp"
 #include "core/run/checkpoint.hpp"
 #include "core/run/phase_clock.hpp"
@@ -81,16 +82,35 @@ std::string hms(double s) {
   return b;
 }
 
-void write_fields(const std::string& dir, int index, double strain, const FluidSolver& solver,
-                  const LatticeUnits& u, std::vector<std::pair<double, std::string>>& snapshots) {
+std::string snapshot_file(const char* stem, std::size_t index, const char* ext) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%06zu.%s", stem, index, ext);
+  return name;
+}
+
+// One VTK snapshot (docs/run-directory.md): the fluid's fields_N.vti, with cells the membranes'
+// cells_N.vtp, then fields.pvd listing every snapshot so far, each file its own part.
+void write_fields(const std::string& dir, int index, double strain, FluidSolver& solver, const LatticeUnits& u,
+                  CellStages* cells, const WallSpeeds& walls, const std::vector<membrane::Tri>& triangles,
+                  std::vector<std::pair<double, std::string>>& snapshots) {
   std::vector<double> rho, vel;
   solver.macroscopic(rho, vel);
   for (double& v : vel) v /= u.U_wall;  // velocity over the wall-speed amplitude
-  char name[64];
-  std::snprintf(name, sizeof name, "fields_%06d.vti", index);
+  const std::string name = snapshot_file("fields", index, "vti");
   io::write_vti(dir + "/" + name, solver.grid(), u.a0, {{"rho", 1, &rho}, {"u_over_Uwall", 3, &vel}});
+  if (cells) {
+    const Grid& g = solver.grid();
+    io::write_membrane_vtp(dir + "/" + snapshot_file("cells", index, "vtp"), triangles,
+                           cells->membrane_snapshot(solver, walls),
+                           {static_cast<double>(u.a0), g.nx, g.ny, g.nz, u.U_wall});
+  }
   snapshots.emplace_back(strain, name);
-  io::write_pvd(dir + "/fields.pvd", snapshots);
+  std::vector<io::PvdDataSet> sets;
+  for (std::size_t k = 0; k < snapshots.size(); ++k) {  // snapshot k is fields_k.vti (and cells_k.vtp)
+    sets.push_back({snapshots[k].first, 0, snapshots[k].second});
+    if (cells) sets.push_back({snapshots[k].first, 1, snapshot_file("cells", k, "vtp")});
+  }
+  io::write_pvd(dir + "/fields.pvd", sets);
 }
 
 // Resume (docs/reliability.md): the checkpoint (checkpoint.prev.bin when checkpoint.bin is
@@ -163,9 +183,11 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   // phi_y and the cell-depleted layer over the second half of the run (core/cells/wall_layer.hpp).
   std::unique_ptr<cells::WallLayer> layer;
   const double t_layer = 0.5 * s.t_end;
+  std::vector<membrane::Tri> triangles;  // of every cell's mesh (the membranes' .vtp)
   if (cells) {
     const membrane::TriMesh mesh = cells::reference_shape(s);
     layer = std::make_unique<cells::WallLayer>(g, u.a0, s.Lx, s.Lz, mesh.elements, mesh.num_nodes());
+    triangles = mesh.elements;
   }
   RunResult r;
   r.start_utc = utc_now();
@@ -278,7 +300,8 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     }
     if (s.vtk && next_vtk > 0 && n + 1 >= next_vtk) {
       next_vtk += s.vtk_interval * u.steps_per_strain;
-      write_fields(opt.out_dir, vtk_index++, strain_at(n + 1), solver, u, snapshots);
+      write_fields(opt.out_dir, vtk_index++, strain_at(n + 1), solver, u, cells, shear.walls(n + 1.0), triangles,
+                   snapshots);
     }
     const auto now = std::chrono::steady_clock::now();
     if (opt.progress && std::chrono::duration<double>(now - last_print).count() >= s.progress_seconds) {
@@ -319,7 +342,10 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   r.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = r.steps * lups_per_step / std::max(r.wall_seconds, 1e-12) * 1e-6;
   if (opt.progress && tty) std::fprintf(stderr, "\n");
-  if (s.vtk) write_fields(opt.out_dir, vtk_index++, strain_at(u.total_steps), solver, u, snapshots);
+  // The final state, unless the loop's last snapshot was of it (t_end a multiple of vtk_interval).
+  if (s.vtk && (snapshots.empty() || snapshots.back().first != strain_at(u.total_steps)))
+    write_fields(opt.out_dir, vtk_index++, strain_at(u.total_steps), solver, u, cells,
+                 shear.walls(static_cast<double>(u.total_steps)), triangles, snapshots);
 
   // Wall stress vs the Stokes layer over the analysis window (cell-free); velocity profile likewise.
   std::vector<double> y_prof;                 // rows [a0]

@@ -4,7 +4,7 @@
 //   scene.toml       resolved scene
 //   timeseries.csv   t, gamma_dot, wall_stress, then the scene's observables
 //   summary.json     backend, threads, steps, wall_seconds, mlups, stages, lattice quantities
-//   fields_*.vti + fields.pvd   VTK XML fields for ParaView
+//   fields_*.vti, cells_*.vtp, fields.pvd   VTK snapshots for ParaView: fluid, membranes
 //   phi_y.csv        cells: y, phi_y, phi_y_std over t >= t_end/2 (core/cells/wall_layer.hpp)
 #include <string>
 #include <utility>

@@ -75,8 +75,9 @@ TEST(ReliabilityCli, AFailedWriteOfAnyFileStopsTheRun) {
   const fs::path d = scratch("writes");
   Cmd c = rbcrheo(kAllFiles + "--out " + (d / "good").string());
   ASSERT_EQ(c.rc, 0) << c.out;
-  const char* files[] = {"scene.toml", "cells_initial.csv", "timeseries.csv",    "checkpoint.bin", "fields_000000.vti",
-                         "fields.pvd", "profile.csv",       "phi_y.csv",         "summary.json"};
+  const char* files[] = {"scene.toml",   "cells_initial.csv", "timeseries.csv", "checkpoint.bin",
+                         "fields_000000.vti", "cells_000000.vtp", "fields.pvd", "profile.csv",
+                         "phi_y.csv",    "summary.json"};
   for (const char* f : files) ASSERT_TRUE(fs::exists(d / "good" / f)) << f << " is not written by the scene";
   for (const char* f : files) {
     const fs::path out = d / (std::string("fail_") + f);
