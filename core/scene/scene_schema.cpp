@@ -99,7 +99,7 @@ std::vector<KeySpec> build() {
            "--backend gpu: shared-memory tiles (fastest), sorted gather, or integer atomics; all three add "
            "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
       // [output]
-      boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML fields (ParaView) at the end of the run"),
+      boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML snapshots for ParaView: the fluid fields and, with cells, the membranes (fields.pvd)"),
       real("output", "vtk_interval", &Scene::vtk_interval, "strain", "0.0", 0, false, 1e7, false,
            "strain between VTK snapshots; 0 = final snapshot only"),
       real("output", "progress_seconds", &Scene::progress_seconds, "s", "2.0", 0, true, 3600, false,
