@@ -28,6 +28,7 @@
 #include "core/io/membrane_vtp.hpp"
 #include "core/io/vtk_writer.hpp"
 #include "core/run/checkpoint.hpp"
+#include "core/analysis/csv_table.hpp"
 #include "core/run/phase_clock.hpp"
 #include "core/run/stop_signal.hpp"
 #include "core/run/provenance.hpp"
@@ -434,6 +435,17 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     } catch (const std::exception& e) {
       r.rheology_warnings.push_back(std::string("shear rate the cells see not computed: ") + e.what());
     }
+  }
+
+  // How settled the run is: each column's fluctuation over t >= t_end/2, steady or periodic at
+  // f_in (core/analysis/signal_quality.hpp); a warning names an observable that swings.
+  if (r.samples >= 8) {
+    const auto table = analysis::CsvTable::read(ts_path);
+    std::vector<std::vector<double>> columns;
+    for (const auto& name : table.header()) columns.push_back(table.column(name));
+    r.quality = analysis::assess_quality(table.header(), columns, s.oscillatory(), s.f_in, 0.5 * s.t_end);
+    r.has_quality = true;
+    for (const auto& w : r.quality.warnings) std::cerr << "warning: " << w << "\n";
   }
 
   // Last, whole or not at all: summary.json exists only for a run that finished (docs/reliability.md).

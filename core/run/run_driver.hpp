@@ -7,6 +7,8 @@
 //   fields_*.vti, cells_*.vtp, fields.pvd   VTK snapshots for ParaView: fluid, membranes
 //   phi_y.csv        cells: y, phi_y, phi_y_std over t >= t_end/2 (core/cells/wall_layer.hpp)
 #include <string>
+
+#include "core/analysis/signal_quality.hpp"
 #include <utility>
 #include <vector>
 
@@ -64,6 +66,9 @@ struct RunResult {
   bool has_wall_layer = false;
   int layer_samples = 0;
   double cdpl = 0, cdpl_std = 0, dy_max = 0, phi_gap = 0;
+  // Each observable's fluctuation over t >= t_end/2 (core/analysis/signal_quality.hpp).
+  bool has_quality = false;
+  analysis::QualityReport quality;
 };
 
 // cells: the cell stages when the scene has cells (nullptr: cell-free).

@@ -60,6 +60,15 @@ std::string summary_json(const scene::Scene& s, const LatticeUnits& u, const Run
     j.field("bins_x", layer->bins_x()).field("bins_z", layer->bins_z());
     j.end_object();
   }
+  if (r.has_quality) {  // how settled the run is (core/analysis/signal_quality.hpp)
+    j.key("quality").begin_object();
+    j.field("kind", std::string(r.quality.periodic ? "periodic" : "steady")).field("t_from", r.quality.t_from);
+    j.key("fluctuation").begin_object();
+    for (const auto& [name, v] : r.quality.fluctuation) j.field(name.c_str(), v);
+    j.end_object();
+    j.field("warnings", r.quality.warnings);
+    j.end_object();
+  }
   j.field("samples", r.samples);
   Provenance p = current_provenance(backend, threads);  // what made this result (core/run/provenance.hpp)
   p.start_utc = r.start_utc;

@@ -2,7 +2,7 @@
 # analysed with the issue-4 library against the Stokes layer (test_newtonian_saos.cpp), and the
 # command-line interfaces external checks use: `rbcrheo analyze` and `rbcrheo mesh`, exit codes
 # and JSON fields (test_cli_analysis.cpp). All quick (seconds).
-rbc_add_test(test_rheology_e2e SOURCES test_newtonian_saos.cpp test_cli_analysis.cpp)
+rbc_add_test(test_rheology_e2e SOURCES test_newtonian_saos.cpp test_cli_analysis.cpp test_signal_quality.cpp)
 target_compile_definitions(test_rheology_e2e PRIVATE RBCRHEO_EXE="$<TARGET_FILE:rbcrheo>"
                            RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_rheology_e2e rbcrheo)
