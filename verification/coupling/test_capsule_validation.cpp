@@ -106,7 +106,7 @@ TEST(CapsuleValidationLong, NeoHookeanCa03AgainstBoundaryIntegral) {
 // the relaxation time, and at tau0 = 2 it nearly vanishes for D. a0 = 6, level 3, Ca0 = 0.05,
 // 3 units of strain: measured D = 0.10588 at strain 3 (+1.6% against the small-deformation
 // value) and 0.10442 over strain (5, 6] (+0.2%; data/validation/capsule_tau2_resolution.csv),
-// against +12.4% at tau0 = 1 (capsule_resolution.csv). Bound: the issue-6 target, 5%; fails if
+// against +12.4% at tau0 = 1 (capsule_resolution.csv). Bound: the validation target of docs/accuracy.md, 5%; fails if
 // the cancellation is lost.
 TEST(CapsuleValidation, RelaxationTimeTwoRemovesMostOfTheOffset) {
   const double Ca0 = 0.05, D_theory = 25.0 / 12.0 * Ca0;
@@ -120,7 +120,7 @@ TEST(CapsuleValidation, RelaxationTimeTwoRemovesMostOfTheOffset) {
 // a0 = 8, level 4, tau0 = 2 in the Stokes-limit set-up (Re = 0.05, box 10 x 12 x 10 a0) against
 // Ramanujan & Pozrikidis 1998 at Ca0 = 0.15 (Ca_Es = 0.05; D = 0.261, digitized to +-0.005,
 // data/validation/capsule_bi_literature.csv). Measured +3.3% over strain (5, 6]
-// (data/validation/capsule_tau2_rp98.csv, 6 min on one core). Bound: the issue-6 target, 5%.
+// (data/validation/capsule_tau2_rp98.csv, 6 min on one core). Bound: the validation target of docs/accuracy.md, 5%.
 TEST(CapsuleValidationLong, RelaxationTimeTwoStokesLimitAgainstBoundaryIntegral) {
   const Steady st = run_capsule(8, 4, "neo-hookean", 0.15, 6.0, FluidBox{2.0, 0.05, 12.0, 10.0, 10.0});
   std::printf("a0 = 8, level 4, tau0 = 2, Re = 0.05, large box, Ca0 = 0.15: D = %.5f vs 0.261 (%+.1f%%)\n", st.D,

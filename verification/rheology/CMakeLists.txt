@@ -1,5 +1,5 @@
 # End-to-end rheology checks: a cell-free SAOS run through the run contract,
-# analysed with the issue-4 library against the Stokes layer (test_newtonian_saos.cpp), and the
+# analysed with the rheology analysis of core/analysis (docs/method/04) against the Stokes layer (test_newtonian_saos.cpp), and the
 # command-line interfaces external checks use: `rbcrheo analyze` and `rbcrheo mesh`, exit codes
 # and JSON fields (test_cli_analysis.cpp). All quick (seconds).
 rbc_add_test(test_rheology_e2e SOURCES test_newtonian_saos.cpp test_cli_analysis.cpp test_signal_quality.cpp)

@@ -3,7 +3,7 @@
 //
 // A cell-free oscillatory scene goes through the real run contract (rbc::run::run_scene with the
 // reference solver, into a temporary run directory); its timeseries.csv (wall_stress vs
-// gamma_dot) is analysed with the issue-4 library (rbc::analysis::analyze_oscillatory) and the
+// gamma_dot) is analysed with the rheology analysis (rbc::analysis::analyze_oscillatory, docs/method/04) and the
 // amplitude and delta are compared with analytic::StokesLayer{Re, f_in, H}.wall_stress().
 //
 // Tolerance budget (each term says where it comes from):
