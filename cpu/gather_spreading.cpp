@@ -19,18 +19,11 @@ GatherSpreader::GatherSpreader(const Grid& g, ibm::WallSpreading rule) : g_(g), 
 // the most markers in one bin (core/ibm/marker_bins.hpp; bin_[m] from step 1). Maxima and
 // counts: order-free.
 ibm::FixedScale GatherSpreader::scale_of(const std::vector<Vec3>& F) {
-  double Fmax = 0;
-  bool finite = true;
-  for (const Vec3& f : F) {
-    const double a = ibm::max_abs_component(f);
-    if (!(a <= DBL_MAX)) finite = false;
-    else Fmax = std::max(Fmax, a);
-  }
   if (bin_markers_.size() != ibm::bin_count(g_)) bin_markers_.assign(ibm::bin_count(g_), 0);
   long long most = 0;
   for (std::size_t b : bin_) most = std::max<long long>(most, ++bin_markers_[b]);
   for (std::size_t b : bin_) bin_markers_[b] = 0;  // ready for the next call
-  return ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
+  return ibm::fixed_scale(ibm::force_maximum(F), ibm::reach_bound(most, g_));
 }
 
 void GatherSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field,

@@ -29,18 +29,11 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
 
   // 1. The fixed-point scale: max |F| over the components (non-finite: every touched node NaN)
   //    and the most markers whose stencils start in one bin (counts: order-free).
-  double Fmax = 0;
-  bool finite = true;
-  for (const Vec3& f : F) {
-    const double a = ibm::max_abs_component(f);
-    if (!(a <= DBL_MAX)) finite = false;
-    else Fmax = std::max(Fmax, a);
-  }
   if (in_bin_.size() != ibm::bin_count(g_)) in_bin_.assign(ibm::bin_count(g_), 0);
   int most = 0;
   for (const Vec3& x : X) most = std::max(most, ++in_bin_[ibm::stencil_bin(ibm::marker_stencil(x), g_)]);
   for (const Vec3& x : X) in_bin_[ibm::stencil_bin(ibm::marker_stencil(x), g_)] = 0;
-  scale_ = ibm::fixed_scale(finite ? Fmax : HUGE_VAL, ibm::reach_bound(most, g_));
+  scale_ = ibm::fixed_scale(ibm::force_maximum(F), ibm::reach_bound(most, g_));
 
   // 2. Scatter: each marker adds D F_m, rounded to a multiple of 2^-e, to its 64 nodes.
   touched_.clear();

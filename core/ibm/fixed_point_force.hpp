@@ -145,3 +145,21 @@ RBC_HD_INLINE double max_abs_component(Vec3 F) {
 }
 
 }  // namespace rbc::ibm
+
+#include <vector>
+
+namespace rbc::ibm {
+
+// The scale's Fmax over all markers (host): max |F_m|_inf, or +inf if any component is inf or
+// NaN, so that fixed_scale makes the whole call non-finite.
+inline double force_maximum(const std::vector<Vec3>& F) {
+  double Fmax = 0;
+  for (const Vec3& f : F) {
+    const double a = max_abs_component(f);
+    if (!(a <= DBL_MAX)) return HUGE_VAL;
+    Fmax = fmax(Fmax, a);
+  }
+  return Fmax;
+}
+
+}  // namespace rbc::ibm

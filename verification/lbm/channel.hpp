@@ -42,4 +42,22 @@ inline double row_uz(const std::vector<double>& u, const Grid& g, int y) {
   return s / (g.nx * g.nz);
 }
 
+// Steady force-driven channel between static walls (one column, ny rows), from rest: 40
+// diffusive times, so the start-up (exp(-nu (pi/ny)^2 t)) is below e^-40. BGK unless c says TRT.
+inline std::vector<double> poiseuille_profile(int ny, double tau, double g, const lbm::Collision& c = {}) {
+  const Grid grid{1, ny, 1};
+  reference::LbmSolver s(grid, tau);
+  s.set_collision(c);
+  s.set_populations(shear_state(grid, std::vector<double>(ny, 0.0)));
+  s.set_uniform_force({0, 0, g});
+  const double nu = (tau - 0.5) / 3;
+  const int steps = static_cast<int>(40 / (nu * (M_PI / ny) * (M_PI / ny)));
+  for (int n = 0; n < steps; ++n) s.step({0, 0});
+  std::vector<double> rho, u;
+  s.macroscopic(rho, u);
+  std::vector<double> uz(ny);
+  for (int y = 0; y < ny; ++y) uz[y] = row_uz(u, grid, y);
+  return uz;
+}
+
 }  // namespace rbc::test

@@ -15,21 +15,6 @@ using namespace rbc;
 namespace {
 double slip_theory(double tau, double g) { return g * (16 * tau * tau - 16 * tau + 1) / (4 * (2 * tau - 1)); }
 
-// Steady state from rest (diffusive start-up decays like exp(-nu (pi/ny)^2 t)).
-std::vector<double> poiseuille_profile(int ny, double tau, double g) {
-  const Grid grid{1, ny, 1};
-  reference::LbmSolver s(grid, tau);
-  s.set_populations(test::shear_state(grid, std::vector<double>(ny, 0.0)));
-  s.set_uniform_force({0, 0, g});
-  const double nu = (tau - 0.5) / 3;
-  const int steps = static_cast<int>(40 / (nu * (M_PI / ny) * (M_PI / ny)));
-  for (int n = 0; n < steps; ++n) s.step({0, 0});
-  std::vector<double> rho, u;
-  s.macroscopic(rho, u);
-  std::vector<double> uz(ny);
-  for (int y = 0; y < ny; ++y) uz[y] = test::row_uz(u, grid, y);
-  return uz;
-}
 }  // namespace
 
 TEST(LbmPoiseuille, SlipMatchesTheTauDependentClosedForm) {
@@ -37,7 +22,7 @@ TEST(LbmPoiseuille, SlipMatchesTheTauDependentClosedForm) {
   const double g = 1e-6;
   for (double tau : {0.55, 0.8, 0.5 + std::sqrt(3.0 / 16.0), 1.0, 1.5, 2.5}) {
     const double nu = (tau - 0.5) / 3;
-    const auto uz = poiseuille_profile(ny, tau, g);
+    const auto uz = test::poiseuille_profile(ny, tau, g);
     const double umax = g * ny * ny / (8 * nu);
     for (int y = 0; y < ny; ++y) {
       const double yy = (y + 0.5) - 0.5 * ny;
@@ -56,7 +41,7 @@ TEST(LbmPoiseuille, SecondOrderConvergence) {
   for (int ny : {8, 16, 32}) {
     const double g = 1e-4 / (ny * ny);  // keep u_max (and the Mach number) fixed
     const double nu = (tau - 0.5) / 3;
-    const auto uz = poiseuille_profile(ny, tau, g);
+    const auto uz = test::poiseuille_profile(ny, tau, g);
     double e = 0, umax = g * ny * ny / (8 * nu);
     for (int y = 0; y < ny; ++y) {
       const double yy = (y + 0.5) - 0.5 * ny;

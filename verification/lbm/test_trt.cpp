@@ -59,24 +59,6 @@ TEST(LbmTrt, ConservesMassAndAddsTheForceToTheMomentum) {
   }
 }
 
-namespace {
-// Steady force-driven channel (as test_poiseuille.cpp), TRT at Lambda.
-std::vector<double> trt_poiseuille(int ny, double tau, double Lambda, double g) {
-  const Grid grid{1, ny, 1};
-  reference::LbmSolver s(grid, tau);
-  s.set_collision({lbm::CollisionModel::trt, Lambda});
-  s.set_populations(test::shear_state(grid, std::vector<double>(ny, 0.0)));
-  s.set_uniform_force({0, 0, g});
-  const double nu = (tau - 0.5) / 3;
-  const int steps = static_cast<int>(40 / (nu * (M_PI / ny) * (M_PI / ny)));
-  for (int n = 0; n < steps; ++n) s.step({0, 0});
-  std::vector<double> rho, u;
-  s.macroscopic(rho, u);
-  std::vector<double> uz(ny);
-  for (int y = 0; y < ny; ++y) uz[y] = test::row_uz(u, grid, y);
-  return uz;
-}
-}  // namespace
 
 TEST(LbmTrt, PoiseuilleSlipDependsOnLambdaAloneAndVanishesAtThreeSixteenths) {
   const int ny = 10;
@@ -86,7 +68,7 @@ TEST(LbmTrt, PoiseuilleSlipDependsOnLambdaAloneAndVanishesAtThreeSixteenths) {
       const double nu = (tau - 0.5) / 3;
       const double umax = g * ny * ny / (8 * nu);
       const double slip = g * (16 * Lambda - 3) / (24 * nu);
-      const auto uz = trt_poiseuille(ny, tau, Lambda, g);
+      const auto uz = test::poiseuille_profile(ny, tau, g, {lbm::CollisionModel::trt, Lambda});
       for (int y = 0; y < ny; ++y) {
         const double yy = (y + 0.5) - 0.5 * ny;
         const double exact = g / (2 * nu) * (0.25 * ny * ny - yy * yy);
