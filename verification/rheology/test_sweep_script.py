@@ -24,8 +24,8 @@ RBCRHEO = None  # argv[1]
 # `resume D` write D/summary.json, unless FAKE_SLEEP is set: then D/checkpoint.bin (with FAKE_CKPT=1)
 # and sleep, to be stopped by the task's time-limit trap.
 FAKE = r'''#!/bin/bash
-rec=$(printf '%s\n' "$@" --)  # one write per call: the plan checks cases in parallel
-printf '%s\n' "$rec" >> "$FAKE_LOG"
+rec=$(printf '%s\n' "$@" --)
+{ flock 9; printf '%s\n' "$rec" >> "$FAKE_LOG"; } 9>> "$FAKE_LOG.lock"  # the plan checks cases in parallel
 cmd=$1; out=
 [ "$cmd" = resume ] && out=$2
 while [ $# -gt 0 ]; do [ "$1" = --out ] && out=$2; shift; done
