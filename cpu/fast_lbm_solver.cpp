@@ -17,38 +17,13 @@ namespace rbc::cpu {
 using namespace rbc::d3q19;
 
 FastLbmSolver::FastLbmSolver(const Grid& g, double tau0)
-    : g_(g), N_(g.nodes()), f_(Q * g.nodes()), f_next_(Q * g.nodes()), tau0_(tau0),
+    : HostFluidSolver(g, tau0), f_(Q * g.nodes()), f_next_(Q * g.nodes()),
       row_exchange_(2 * static_cast<std::size_t>(g.nz)) {
   std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
   const std::vector<double> feq = equilibrium_populations(g_, rho, u);
   f_.assign(feq.begin(), feq.end());
 }
 
-void FastLbmSolver::set_uniform_tau(double tau0) {
-  tau0_ = tau0;
-  tau_.clear();
-}
-void FastLbmSolver::set_tau_field(const std::vector<double>& tau) {
-  if (tau.size() != N_) throw std::invalid_argument("tau field size != nodes");
-  tau_ = tau;
-}
-void FastLbmSolver::set_no_force() {
-  macroscopic_fresh_ = false;
-  force_mode_ = ForceMode::none;
-  F_.clear();
-}
-void FastLbmSolver::set_uniform_force(Vec3 F) {
-  macroscopic_fresh_ = false;
-  force_mode_ = ForceMode::uniform;
-  F_uniform_ = F;
-  F_.clear();
-}
-void FastLbmSolver::set_force_field(const std::vector<double>& F) {
-  macroscopic_fresh_ = false;
-  if (F.size() != 3 * N_) throw std::invalid_argument("force field size != 3*nodes");
-  force_mode_ = ForceMode::field;
-  F_ = F;
-}
 void FastLbmSolver::set_populations(const std::vector<double>& f) {
   if (f.size() != Q * N_) throw std::invalid_argument("population array size != 19*nodes");
   macroscopic_fresh_ = false;
@@ -169,39 +144,6 @@ void FastLbmSolver::step(const WallSpeeds& walls) {
   }
   f_.swap(f_next_);
   macroscopic_fresh_ = fuse_macroscopic_;
-}
-
-void FastLbmSolver::expect_macroscopic_every_step(bool on) {
-  fuse_macroscopic_ = on;
-  macroscopic_fresh_ = false;
-  rho_.assign(on ? N_ : 0, 0.0);
-  u_.assign(on ? 3 * N_ : 0, 0.0);
-}
-
-void FastLbmSolver::macroscopic(std::vector<double>& rho, std::vector<double>& u) const {
-  if (macroscopic_fresh_) {  // computed by the last step (expect_macroscopic_every_step)
-    rho = rho_;
-    u = u_;
-    return;
-  }
-  rho.assign(N_, 0.0);
-  u.assign(3 * N_, 0.0);
-#pragma omp parallel for schedule(static) if (N_ >= 4096)
-  for (std::size_t n = 0; n < N_; ++n) {
-    double f[Q];
-    for (int i = 0; i < Q; ++i) f[i] = f_[i * N_ + n];
-    double Fx = 0, Fy = 0, Fz = 0;
-    if (force_mode_ == ForceMode::uniform) {
-      Fx = F_uniform_.x; Fy = F_uniform_.y; Fz = F_uniform_.z;
-    } else if (force_mode_ == ForceMode::field) {
-      Fx = F_[n]; Fy = F_[N_ + n]; Fz = F_[2 * N_ + n];
-    }
-    const auto m = lbm::moments_post_collision<double>(f, Fx, Fy, Fz);
-    rho[n] = m.rho;
-    u[n] = m.ux;
-    u[N_ + n] = m.uy;
-    u[2 * N_ + n] = m.uz;
-  }
 }
 
 }  // namespace rbc::cpu

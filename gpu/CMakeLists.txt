@@ -4,7 +4,7 @@
 add_library(rbc_gpu STATIC
   device_cell_system.cu device_fixed_scale.cu gpu_ibm.cu gpu_indicator.cu gpu_lbm_solver.cu gpu_membrane.cu
   gpu_observables.cu gpu_tiled_spreading.cu)
-target_link_libraries(rbc_gpu PUBLIC rbc_core rbc_reference)
+target_link_libraries(rbc_gpu PUBLIC rbc_core)
 target_include_directories(rbc_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rbc_gpu PUBLIC RBC_HAVE_CUDA=1)
 set_target_properties(rbc_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF POSITION_INDEPENDENT_CODE ON)

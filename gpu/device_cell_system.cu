@@ -1,6 +1,7 @@
-// GPU cell stages on the device-resident fluid (gpu/device_cell_system.hpp). The scalings and
-// the order of the stages are those of reference/cell_system.cpp; the stages are gpu_membrane
-// and gpu_ibm; the observables are reference::summarize_cells on downloaded node state.
+// GPU cell stages on the device-resident fluid (gpu/device_cell_system.hpp): the primitives of
+// run::CellStepper (core/run/cell_stepper.hpp, which owns the order, the scalings and the
+// checkpoint records) on device buffers, with gpu_membrane, gpu_ibm, gpu_indicator and
+// gpu_observables.
 #include <algorithm>
 #include <climits>
 #include <cstdio>
@@ -19,10 +20,7 @@
 #include "gpu/stage_clock.cuh"
 #include "core/ibm/marker_check.hpp"
 #include "core/ibm/wall_force.hpp"
-#include "core/io/binary_io.hpp"
-#include "reference/cell_observables.hpp"
-#include "reference/cell_system.hpp"
-#include "reference/ibm_interpolation.hpp"
+#include "core/cells/cell_setup.hpp"
 
 namespace rbc::gpu {
 
@@ -39,7 +37,7 @@ __global__ void scale_kernel(const Vec3* __restrict__ in, double k, int M, Vec3*
 
 // The maximum of |X - X0| into *most, as the bits of a non-negative double (ordered as
 // integers); *most starts at 0 (0.0). A maximum does not depend on the order it is taken in.
-__global__ void max_displacement(const Vec3* __restrict__ X, const Vec3* __restrict__ X0, int M,
+__global__ void max_displacement_kernel(const Vec3* __restrict__ X, const Vec3* __restrict__ X0, int M,
                                  unsigned long long* __restrict__ most) {
   __shared__ double s[kBlock];
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
@@ -78,9 +76,6 @@ enum Stage { kMembrane, kSpreading, kNodeUpdate, kVolume, kViscosity };
 
 struct DeviceCellSystem::Impl {
   Grid g;
-  double a0, Gs, mu0, gamma_dot0, lambda, tau0, bound;
-  bool volume_constraint;
-  NodeIntegrator integrator;
   GpuMembrane membrane;
   GpuImmersedBoundary ibm;
   GpuInteriorIndicator indicator;
@@ -91,7 +86,6 @@ struct DeviceCellSystem::Impl {
   DeviceBuffer<ibm::MarkerWallForce> wall;  // per marker, of the last spread (adjoint rule)
   DeviceBuffer<unsigned long long> moved;  // max_displacement
   DeviceBuffer<int> first_outside;
-  double updates = 0;
   bool spread = false;  // a force field has been spread onto the fluid (checkpoints save it)
   bool atomic = false, clear_all = false;  // clear_all: the spreading mode changed
   SharedAccumulator accumulator = SharedAccumulator::split32;
@@ -101,14 +95,11 @@ struct DeviceCellSystem::Impl {
   long long timed_steps = 0;
   StageClock<5> clock;
 
-  Impl(const scene::Scene& s, const LatticeUnits& u, reference::CellSetup c)
-      : g(u.grid), a0(u.a0), Gs(u.Gs), mu0(u.mu0), gamma_dot0(u.gamma_dot0), lambda(s.lambda), tau0(u.tau0),
-        bound(s.indicator_bound), volume_constraint(s.volume_constraint),
-        integrator(s.integrator == "euler" ? NodeIntegrator::euler : NodeIntegrator::rk4),
-        membrane(c.reference, c.parameters), ibm(u.grid), indicator(u.grid, c.reference.mesh), observables(c.reference),
-        nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)), M(static_cast<int>(c.X.size())),
-        rule(ibm::wall_spreading_of(s.wall_spreading)) {
-    reference::check_markers_in_channel(g, c.X);
+  Impl(const run::CellSettings& k, cells::CellSetup c)
+      : g(k.grid), membrane(c.reference, c.parameters), ibm(k.grid), indicator(k.grid, c.reference.mesh),
+        observables(c.reference), nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)),
+        M(static_cast<int>(c.X.size())), rule(k.wall_rule) {
+    ibm::check_markers_in_channel(g, c.X);
     ibm.set_wall_spreading(rule);
     wall.resize(M);
     X.upload(c.X);
@@ -153,46 +144,31 @@ struct DeviceCellSystem::Impl {
 };
 
 DeviceCellSystem::DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u)
-    : d_(std::make_unique<Impl>(s, u, reference::make_cell_setup(s, u))) {
+    : run::CellStepper(run::cell_settings(s, u)), d_(std::make_unique<Impl>(settings(), cells::make_cell_setup(s, u))) {
   set_atomic_spreading(s.spreading == "atomic");  // gpu.spreading (docs/scenes.md)
   set_tiled_spreading(s.spreading == "tiled");
 }
 DeviceCellSystem::~DeviceCellSystem() = default;
 
-bool DeviceCellSystem::has_viscosity_contrast() const { return d_->lambda != 1.0; }
-double DeviceCellSystem::indicator_updates() const { return d_->updates; }
 int DeviceCellSystem::num_cells() const { return d_->nc; }
 int DeviceCellSystem::num_markers() const { return d_->M; }
 std::vector<Vec3> DeviceCellSystem::nodes() const { return d_->host_nodes(); }
 
-std::vector<std::string> DeviceCellSystem::stage_lines() const {
-  char b[256];
-  std::snprintf(b, sizeof b,
-                "gpu-cell-stages: %d cells, %d markers; membrane, %s fixed-point spreading, %s node update%s%s on the "
-                "device; observables from downloaded node state at samples",
-                d_->nc, d_->M,
-                d_->tiled ? "tiled" : (d_->atomic ? "atomic" : "sorted-gather"),
-                d_->integrator == NodeIntegrator::rk4 ? "RK4" : "Euler",
-                d_->volume_constraint ? ", volume projection" : "",
-                has_viscosity_contrast() ? ", indicator and tau field" : "");
-  return {b};
+void DeviceCellSystem::attach(FluidSolver& fluid) { device_of(fluid); }
+
+void DeviceCellSystem::membrane_forces(double x_scale, double F_scale) {
+  Impl& d = *d_;
+  d.clock.begin(kMembrane);
+  d.scale(d.X.data(), x_scale, d.x_a0.data());
+  d.membrane.membrane_node_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
+  d.scale(d.f.data(), F_scale, d.F.data());
+  d.clock.end(kMembrane);
 }
 
-void DeviceCellSystem::start(FluidSolver& fluid) {
-  device_of(fluid);
-  fluid.expect_macroscopic_every_step(true);  // the nodes need u after every step
-  update_viscosity(fluid);
-}
-
-void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
+void DeviceCellSystem::spread(FluidSolver& fluid) {
   Impl& d = *d_;
   double* field = device_of(fluid).device_force_field();
   d.spread = true;
-  d.clock.begin(kMembrane);
-  d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
-  d.membrane.membrane_node_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
-  d.scale(d.f.data(), d.Gs * d.a0, d.F.data());
-  d.clock.end(kMembrane);
   d.clock.begin(kSpreading);
   // After a change of mode the previous mode's record of written nodes is not this one's.
   const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
@@ -212,105 +188,96 @@ void DeviceCellSystem::spread_forces(FluidSolver& fluid) {
   d.timed_steps += d.clock.on;
 }
 
-void DeviceCellSystem::advect(FluidSolver& fluid, const WallSpeeds& walls) {
+void DeviceCellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) {
   Impl& d = *d_;
   const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
-  d.ibm.advance(u, walls, d.integrator, 1.0, d.X.data(), d.M);
+  d.ibm.advance(u, walls, integrator, 1.0, d.X.data(), d.M);
   d.clock.end(kNodeUpdate);
-  if (d.volume_constraint) {
-    d.clock.begin(kVolume);
-    d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());
-    d.membrane.restore_volumes(d.x_a0.data(), d.nc);
-    d.scale(d.x_a0.data(), d.a0, d.X.data());
-    d.clock.end(kVolume);
-  }
-  d.check_markers();
 }
 
-// Checkpoints: the same records as reference::CellSystem::save_state, so a run checkpointed on
-// one backend resumes on either.
-void DeviceCellSystem::save_state(FluidSolver& fluid, std::ostream& out) {
+void DeviceCellSystem::project_volumes(double x_scale, double X_scale) {
   Impl& d = *d_;
-  std::vector<Vec3> X, X_ind;
-  d.X.download(X);
-  d.X_ind.download(X_ind);
-  io::write_vector(out, X);
-  io::write_vector(out, X_ind);
-  io::write_pod(out, d.updates);
-  std::vector<double> field;
-  if (d.spread) {
-    field.resize(3 * d.g.nodes());
-    RBC_CUDA_CHECK(cudaMemcpy(field.data(), device_of(fluid).device_force_field(), field.size() * sizeof(double),
-                              cudaMemcpyDeviceToHost));
-  }
-  io::write_vector(out, field);
+  d.clock.begin(kVolume);
+  d.scale(d.X.data(), x_scale, d.x_a0.data());
+  d.membrane.restore_volumes(d.x_a0.data(), d.nc);
+  d.scale(d.x_a0.data(), X_scale, d.X.data());
+  d.clock.end(kVolume);
 }
 
-void DeviceCellSystem::restore_state(FluidSolver& fluid, std::istream& in) {
+void DeviceCellSystem::check_markers() { d_->check_markers(); }
+
+double DeviceCellSystem::max_displacement() {
   Impl& d = *d_;
-  const auto X = io::read_vector<Vec3>(in, "node positions");
-  const auto X_ind = io::read_vector<Vec3>(in, "indicator positions");
-  if (X.size() != static_cast<std::size_t>(d.M) || X_ind.size() != X.size())
-    throw std::runtime_error("checkpoint: the node count does not match the scene's cells");
-  d.X.upload(X);
-  d.X_ind.upload(X_ind);
-  d.updates = io::read_pod<double>(in, "indicator updates");
-  const auto field = io::read_vector<double>(in, "force field");
-  if (!field.empty()) {
-    fluid.set_force_field(field);
-    d.spread = true;
-  }
-  fluid.expect_macroscopic_every_step(true);
-  device_of(fluid).device_velocity();  // u(t_n) with the force of t_{n-1}, before the next spread
-  d.clear_all = true;  // the spreaders' records of written nodes are empty: clear the whole field once
-  if (has_viscosity_contrast() && d.updates > 0)  // the field of the last rebuild
-    d.indicator.update(d.X_ind.data(), d.nc, d.tau0, d.lambda, device_of(fluid).device_tau_field());
-  d.check_markers();
+  double moved = 0.0;
+  if (d.M == 0) return moved;
+  d.clock.begin(kViscosity);
+  RBC_CUDA_CHECK(cudaMemsetAsync(d.moved.data(), 0, sizeof(unsigned long long)));
+  max_displacement_kernel<<<blocks(d.M), kBlock>>>(d.X.data(), d.X_ind.data(), d.M, d.moved.data());
+  RBC_CUDA_CHECK_LAUNCH();
+  RBC_CUDA_CHECK(cudaMemcpy(&moved, d.moved.data(), sizeof moved, cudaMemcpyDeviceToHost));
+  d.clock.end(kViscosity);
+  return moved;
 }
 
-bool DeviceCellSystem::update_viscosity(FluidSolver& fluid) {
+void DeviceCellSystem::rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from) {
   Impl& d = *d_;
-  if (!has_viscosity_contrast()) return false;
+  const run::CellSettings& k = settings();
   double* tau_field = device_of(fluid).device_tau_field();
   d.clock.begin(kViscosity);
-  if (d.updates > 0) {
-    double moved = 0.0;
-    if (d.M > 0) {
-      RBC_CUDA_CHECK(cudaMemsetAsync(d.moved.data(), 0, sizeof(unsigned long long)));
-      max_displacement<<<blocks(d.M), kBlock>>>(d.X.data(), d.X_ind.data(), d.M, d.moved.data());
-      RBC_CUDA_CHECK_LAUNCH();
-      RBC_CUDA_CHECK(cudaMemcpy(&moved, d.moved.data(), sizeof moved, cudaMemcpyDeviceToHost));
-    }
-    if (moved < d.bound) {
-      d.clock.end(kViscosity);
-      return false;
-    }
-  }
-  d.indicator.update(d.X.data(), d.nc, d.tau0, d.lambda, tau_field);
-  RBC_CUDA_CHECK(cudaMemcpy(d.X_ind.data(), d.X.data(), d.M * sizeof(Vec3), cudaMemcpyDeviceToDevice));
-  d.updates += 1;
+  const bool current = from == IndicatorFrom::current;
+  d.indicator.update(current ? d.X.data() : d.X_ind.data(), d.nc, k.tau0, k.lambda, tau_field);
+  if (current) RBC_CUDA_CHECK(cudaMemcpy(d.X_ind.data(), d.X.data(), d.M * sizeof(Vec3), cudaMemcpyDeviceToDevice));
   d.clock.end(kViscosity);
-  return true;
 }
 
-run::CellObservables DeviceCellSystem::observe(FluidSolver& fluid, const WallSpeeds& walls) {
+run::CellObservables DeviceCellSystem::summarize(FluidSolver& fluid, const WallSpeeds& walls,
+                                                 const cells::ObservableScales& k) {
   Impl& d = *d_;
   d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
-  d.scale(d.X.data(), 1.0 / d.a0, d.x_a0.data());  // the tensions at the current positions
+  d.scale(d.X.data(), settings().to_a0(), d.x_a0.data());  // the tensions at the current positions
   d.membrane.element_diagnostics(d.x_a0.data(), d.nc);
-  const reference::ObservableScales k{d.a0, d.mu0, d.gamma_dot0, d.lambda, static_cast<double>(d.g.nodes())};
   return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
 }
 
-membrane::MembraneSnapshot DeviceCellSystem::membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) {
+membrane::MembraneSnapshot DeviceCellSystem::snapshot(FluidSolver& fluid, const WallSpeeds& walls, double a0) {
   Impl& d = *d_;
   d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
   std::vector<Vec3> X, v;
   d.X.download(X);
   d.v.download(v);
-  return membrane::make_membrane_snapshot(d.membrane.reference(), d.membrane.parameters(), d.a0, std::move(X),
+  return membrane::make_membrane_snapshot(d.membrane.reference(), d.membrane.parameters(), a0, std::move(X),
                                           std::move(v));
+}
+
+std::size_t DeviceCellSystem::marker_count() const { return static_cast<std::size_t>(d_->M); }
+
+std::vector<Vec3> DeviceCellSystem::indicator_positions() const {
+  std::vector<Vec3> h;
+  d_->X_ind.download(h);
+  return h;
+}
+
+std::vector<double> DeviceCellSystem::spread_field(FluidSolver& fluid) const {
+  std::vector<double> field;
+  if (!d_->spread) return field;
+  field.resize(3 * d_->g.nodes());
+  RBC_CUDA_CHECK(cudaMemcpy(field.data(), device_of(fluid).device_force_field(), field.size() * sizeof(double),
+                            cudaMemcpyDeviceToHost));
+  return field;
+}
+
+void DeviceCellSystem::load_state(FluidSolver& fluid, std::vector<Vec3> X, std::vector<Vec3> X_ind,
+                                  std::vector<double> field) {
+  Impl& d = *d_;
+  d.X.upload(X);
+  d.X_ind.upload(X_ind);
+  if (!field.empty()) {
+    fluid.set_force_field(field);
+    d.spread = true;
+  }
+  device_of(fluid).device_velocity();  // u(t_n) with the force of t_{n-1}, before the next spread
+  d.clear_all = true;  // the spreaders' records of written nodes are empty: clear the whole field once
 }
 
 WallExchange DeviceCellSystem::wall_force() const {

@@ -9,15 +9,16 @@
 //                   indicator and the tau field are rebuilt on the device (gpu_indicator)
 //   observe         (at sample times) node velocities interpolated on the device; stresslets,
 //                   volume moments and tension sums per cell on the device (gpu_observables);
-//                   the per-cell results come back and are combined by the reference's code.
-// Same orchestration and scalings as reference::CellSystem, so the verification build gives
+//                   the per-cell results come back and cells::combine_cells sums them.
+// The orchestration, the scalings and the checkpoint records are run::CellStepper's
+// (core/run/cell_stepper.hpp), as for reference::CellSystem, so the verification build gives
 // the reference's time series bit for bit (verification/gpu/test_gpu_coupled.cpp).
 // The markers are checked against the channel after every node update, as in the reference.
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/run/cell_stages.hpp"
+#include "core/run/cell_stepper.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
@@ -36,25 +37,13 @@ struct CellStageTimes {
   long long steps = 0;  // spread_forces calls timed
 };
 
-class DeviceCellSystem final : public run::CellStages {
+class DeviceCellSystem final : public run::CellStepper {
  public:
   DeviceCellSystem(const scene::Scene& s, const LatticeUnits& u);
   ~DeviceCellSystem() override;
 
-  void start(FluidSolver& fluid) override;
-  void spread_forces(FluidSolver& fluid) override;
-  void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
-  bool update_viscosity(FluidSolver& fluid) override;
-  run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
   WallExchange wall_force() const override;  // downloads the per-marker forces (synchronises)
-  bool has_viscosity_contrast() const override;
-  std::vector<std::string> stage_lines() const override;
-  double indicator_updates() const override;
   std::vector<Vec3> node_positions() const override { return nodes(); }
-  // Velocities interpolated on the device; positions and velocities downloaded (synchronises).
-  membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) override;
-  void save_state(FluidSolver& fluid, std::ostream& out) override;
-  void restore_state(FluidSolver& fluid, std::istream& in) override;
 
   int num_cells() const;
   int num_markers() const;
@@ -78,6 +67,27 @@ class DeviceCellSystem final : public run::CellStages {
   CellStageTimes stage_times() const;  // synchronises
 
  private:
+  // run::CellStepper's primitives on the device. Each stage is timed by CUDA events when
+  // set_stage_timing is on; what synchronises with the host is said.
+  void attach(FluidSolver& fluid) override;  // throws unless fluid is the gpu solver
+  void membrane_forces(double x_scale, double F_scale) override;  // scale, gpu_membrane, scale
+  void spread(FluidSolver& fluid) override;  // tiles, atomics or sorted gather (all fixed point)
+  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) override;
+  void project_volumes(double x_scale, double X_scale) override;  // one block per cell
+  void check_markers() override;     // 4 bytes back: the first marker outside, if any
+  double max_displacement() override;  // a device reduction, 8 bytes back
+  void rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from) override;
+  // Per-cell sums on the device, combined on the host (cells::combine_cells; synchronises).
+  run::CellObservables summarize(FluidSolver& fluid, const WallSpeeds& walls,
+                                 const cells::ObservableScales& k) override;
+  // Velocities interpolated on the device; positions and velocities downloaded (synchronises).
+  membrane::MembraneSnapshot snapshot(FluidSolver& fluid, const WallSpeeds& walls, double a0) override;
+  std::size_t marker_count() const override;
+  std::vector<Vec3> indicator_positions() const override;         // downloads
+  std::vector<double> spread_field(FluidSolver& fluid) const override;  // downloads
+  void load_state(FluidSolver& fluid, std::vector<Vec3> X, std::vector<Vec3> X_ind,
+                  std::vector<double> field) override;  // uploads; the next spread clears the whole field
+
   struct Impl;
   std::unique_ptr<Impl> d_;
 };

@@ -26,7 +26,6 @@ using membrane::Tri;
 using membrane::TriangleReference;
 
 constexpr int kBlock = 256;
-constexpr int kMaxNewton = 20;  // reference restore_volume's default max_iter
 
 // Shared reference mesh on the device (plain pointers: passed by value to the kernels).
 struct MeshView {
@@ -241,7 +240,7 @@ __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3
   double V = block_volume(m, xc, sh);
   double s = 0.0;  // the same value in every thread
   int it = 0;
-  while (fabs(V / V0 - 1.0) > rel_tol && it < max_iter) {
+  while (membrane::volume_projection_continues(V, V0, rel_tol, it, max_iter)) {
     if (it == 0) {  // d and the start, only for a cell that iterates; at s = 0 the gradient is d
       block_volume_gradient(m, xc, d, sh);
       for (int i = threadIdx.x; i < m.nn; i += blockDim.x) x0[i] = xc[i];
@@ -251,7 +250,7 @@ __global__ void __launch_bounds__(kBlock) restore_volume_kernel(MeshView m, Vec3
     }
     const Vec3* gi = it == 0 ? d : g;
     const double dVds = cell_sum<double>(m.nn, [gi, d](int i) { return dot(gi[i], d[i]); }, sh);
-    s -= (V - V0) / dVds;  // Newton step on V(s) = V0
+    s = membrane::volume_newton_step(s, V, V0, dVds);
     for (int i = threadIdx.x; i < m.nn; i += blockDim.x) xc[i] = x0[i] + s * d[i];
     __syncthreads();
     V = block_volume(m, xc, sh);
@@ -448,7 +447,7 @@ void GpuMembrane::restore_volumes(Vec3* d_x, int ncells, double rel_tol) {
   if (ncells == 0) return;
   const RestoreScratch w{p.vd.data(), p.vg.data(), p.vx0.data(), p.iterations.data()};
   restore_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(p.view(), d_x, p.ref.volume0, rel_tol,
-                                                                    kMaxNewton, w);
+                                                                    membrane::kVolumeMaxNewton, w);
   RBC_CUDA_CHECK_LAUNCH();
 }
 

@@ -14,6 +14,7 @@
 
 #include "core/membrane/membrane_parameters.hpp"
 #include "core/membrane/membrane_reference.hpp"
+#include "core/membrane/volume_projection.hpp"
 #include "core/vec3.hpp"
 
 namespace rbc::gpu {
@@ -47,7 +48,7 @@ class GpuMembrane {
   void elastic_forces(const Vec3* d_x, int ncells, Vec3* d_f);
   void bending_forces(const Vec3* d_x, int ncells, Vec3* d_f);  // modulus params.kb_discrete()
   // Newton projection of every cell to ref.volume0 (reference::restore_volume, max 20 steps).
-  void restore_volumes(Vec3* d_x, int ncells, double rel_tol = 1e-14);
+  void restore_volumes(Vec3* d_x, int ncells, double rel_tol = membrane::kVolumeTolerance);
 
   // Per element (index c * num_elements() + e), valid after elastic_forces / membrane_forces until
   // the next call with another ncells. Device memory.
@@ -62,7 +63,7 @@ class GpuMembrane {
   void membrane_forces(const std::vector<Vec3>& x, std::vector<Vec3>& f);
   void elastic_forces(const std::vector<Vec3>& x, std::vector<Vec3>& f);
   void bending_forces(const std::vector<Vec3>& x, std::vector<Vec3>& f);
-  void restore_volumes(std::vector<Vec3>& x, double rel_tol = 1e-14);
+  void restore_volumes(std::vector<Vec3>& x, double rel_tol = membrane::kVolumeTolerance);
   std::vector<double> lambda1() const;
   std::vector<double> lambda2() const;
   std::vector<double> T1() const;

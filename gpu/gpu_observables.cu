@@ -222,7 +222,7 @@ int GpuObservables::num_elements() const { return impl_->ne; }
 
 run::CellObservables GpuObservables::summarize(const Vec3* d_X, const Vec3* d_F, const Vec3* d_v,
                                                const double* d_T1, const double* d_T2, int ncells,
-                                               const reference::ObservableScales& k) {
+                                               const cells::ObservableScales& k) {
   Impl& p = *impl_;
   if (ncells < 0) throw std::invalid_argument("gpu observables: ncells < 0");
   if (ncells > 0 && (!d_X || !d_F || !d_v || !d_T1 || !d_T2))
@@ -232,13 +232,13 @@ run::CellObservables GpuObservables::summarize(const Vec3* d_X, const Vec3* d_F,
   // reference::summarize_cells's host tail, per cell then over the cells.
   std::vector<Sym3> S(r.size());
   std::vector<cells::EquivalentEllipsoid> shapes(r.size());
-  std::vector<reference::CellTensions> T(r.size());
+  std::vector<cells::CellTensions> T(r.size());
   for (std::size_t c = 0; c < r.size(); ++c) {
     S[c] = r[c].S;
     shapes[c] = cells::equivalent_ellipsoid(r[c].m, r[c].origin);  // reference cell_shapes
     T[c] = {r[c].T1, r[c].T_iso};
   }
-  return reference::combine_cells(S, shapes, T, k);
+  return cells::combine_cells(S, shapes, T, k);
 }
 
 void GpuObservables::nodal_area_normal(const std::vector<Vec3>& x, std::vector<double>& area,
@@ -308,7 +308,7 @@ void GpuObservables::element_areas(const std::vector<Vec3>& x, std::vector<doubl
   p.ha.download(area);
 }
 
-std::vector<reference::CellTensions> GpuObservables::cell_mean_tensions(const std::vector<double>& T1,
+std::vector<cells::CellTensions> GpuObservables::cell_mean_tensions(const std::vector<double>& T1,
                                                                         const std::vector<double>& T_iso,
                                                                         const std::vector<double>& area) {
   Impl& p = *impl_;
@@ -321,7 +321,7 @@ std::vector<reference::CellTensions> GpuObservables::cell_mean_tensions(const st
   const CellInputs in{nullptr, nullptr, false, nullptr, 0.0, 0.0, false, p.ht1.data(), p.htb.data(), true,
                       p.ha.data()};
   const std::vector<ObservableCellSums> r = p.run_cells(in, nc);
-  std::vector<reference::CellTensions> t(r.size());
+  std::vector<cells::CellTensions> t(r.size());
   for (std::size_t c = 0; c < r.size(); ++c) t[c] = {r[c].T1, r[c].T_iso};
   return t;
 }

@@ -7,18 +7,18 @@
 // per-(cell, element) areas, and per-cell sums (centroid, stresslet, volume moments, tension sums)
 // in one block per cell whose thread 0 adds the terms in the reference's order (no tree, no
 // atomics). Only the per-cell results come back to the host, where the O(ncells) tail is the
-// reference's own code: cells::equivalent_ellipsoid per cell and reference::combine_cells.
+// reference's own code: cells::equivalent_ellipsoid per cell and cells::combine_cells.
 // Verification build: bit-for-bit reference::summarize_cells.
 #include <memory>
 #include <vector>
 
 #include "core/cells/equivalent_ellipsoid.hpp"
 #include "core/cells/inertia.hpp"
+#include "core/cells/suspension_summary.hpp"
 #include "core/cells/sym3.hpp"
 #include "core/membrane/membrane_reference.hpp"
 #include "core/run/cell_stages.hpp"
 #include "core/vec3.hpp"
-#include "reference/cell_observables.hpp"
 
 namespace rbc::gpu {
 
@@ -40,9 +40,9 @@ class GpuObservables {
   // from device memory: d_X node positions, d_F nodal forces on the fluid [lattice], d_v node
   // velocities (ncells * nn each), d_T1, d_T2 principal tensions (ncells * ne each). Runs on the
   // default stream, downloads the ncells per-cell results (synchronising) and combines them on the
-  // host (reference::combine_cells).
+  // host (cells::combine_cells).
   run::CellObservables summarize(const Vec3* d_X, const Vec3* d_F, const Vec3* d_v, const double* d_T1,
-                                 const double* d_T2, int ncells, const reference::ObservableScales& k);
+                                 const double* d_T2, int ncells, const cells::ObservableScales& k);
 
   // ---- stages on host vectors (tests): upload, device computation, download. Same arguments and
   // results as the reference functions of the same name.
@@ -55,7 +55,7 @@ class GpuObservables {
   // reference::cell_shapes: device moments, cells::equivalent_ellipsoid on the host.
   std::vector<cells::EquivalentEllipsoid> cell_shapes(const std::vector<Vec3>& x);
   void element_areas(const std::vector<Vec3>& x, std::vector<double>& area);
-  std::vector<reference::CellTensions> cell_mean_tensions(const std::vector<double>& T1,
+  std::vector<cells::CellTensions> cell_mean_tensions(const std::vector<double>& T1,
                                                           const std::vector<double>& T_iso,
                                                           const std::vector<double>& area);
 

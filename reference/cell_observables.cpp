@@ -67,15 +67,6 @@ void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<V
   }
 }
 
-ParticleStress particle_stress(const std::vector<Sym3>& S, double box_volume, double mu0, double gamma_dot0) {
-  Sym3 s{};
-  for (const Sym3& a : S) s += a;  // cell order
-  ParticleStress p;
-  p.sigma = (1.0 / box_volume) * s;
-  p.rheology = cells::suspension_rheology(p.sigma, mu0, gamma_dot0);
-  return p;
-}
-
 cells::VolumeMoments cell_volume_moments(const membrane::TriMesh& mesh, const Vec3* x, Vec3 origin) {
   return lane_sum<cells::VolumeMoments>(mesh.num_elements(), [&](int e) {
     const Tri& t = mesh.elements[e];
@@ -108,13 +99,13 @@ void element_areas(const membrane::TriMesh& mesh, const std::vector<Vec3>& x, st
   }
 }
 
-std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector<double>& T1,
+std::vector<cells::CellTensions> cell_mean_tensions(int num_elements, const std::vector<double>& T1,
                                              const std::vector<double>& T_iso,
                                              const std::vector<double>& element_area) {
   const int nc = count_cells(element_area.size(), num_elements, "cell_mean_tensions: sizes do not match");
   if (T1.size() != element_area.size() || T_iso.size() != element_area.size())
     throw std::invalid_argument("cell_mean_tensions: T1, T_iso and areas must have one entry per element");
-  std::vector<CellTensions> out(nc);
+  std::vector<cells::CellTensions> out(nc);
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nc; ++c) {
     const size_t o = static_cast<size_t>(c) * num_elements;
@@ -129,7 +120,7 @@ std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector
 run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
                                      const std::vector<Vec3>& F, const std::vector<Vec3>& v,
                                      const std::vector<double>& T1, const std::vector<double>& T_iso,
-                                     const ObservableScales& k) {
+                                     const cells::ObservableScales& k) {
   std::vector<Vec3> q(F.size()), n;
   std::vector<double> area;
   nodal_area_normal(ref, X, area, n);
@@ -140,25 +131,7 @@ run::CellObservables summarize_cells(const membrane::MembraneReference& ref, con
   std::vector<double> Ae;
   element_areas(ref.mesh, X, Ae);
   const auto T = cell_mean_tensions(ref.topology.num_elements, T1, T_iso, Ae);
-  return combine_cells(S, shapes, T, k);
-}
-
-run::CellObservables combine_cells(const std::vector<Sym3>& S, const std::vector<cells::EquivalentEllipsoid>& shapes,
-                                   const std::vector<CellTensions>& T, const ObservableScales& k) {
-  if (S.size() != shapes.size() || T.size() != shapes.size())
-    throw std::invalid_argument("combine_cells: S, shapes and T must have one entry per cell");
-  const ParticleStress P = particle_stress(S, k.box_volume, k.mu0, k.gamma_dot0);
-  run::CellObservables o{P.rheology.mu_sp, P.rheology.N1, P.rheology.N2, 0, 0, 0, 0, 0};
-  for (std::size_t c = 0; c < shapes.size(); ++c) {
-    o.taylor_D += shapes[c].D;
-    o.a_max += shapes[c].a_max / k.a0;
-    o.theta += shapes[c].theta;
-    o.T1 += T[c].T1;
-    o.T_iso += T[c].T_iso;
-  }
-  const double nc = static_cast<double>(shapes.size());
-  o.taylor_D /= nc, o.a_max /= nc, o.theta /= nc, o.T1 /= nc, o.T_iso /= nc;
-  return o;
+  return cells::combine_cells(S, shapes, T, k);
 }
 
 }  // namespace rbc::reference

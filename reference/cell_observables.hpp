@@ -9,6 +9,7 @@
 
 #include "core/cells/equivalent_ellipsoid.hpp"
 #include "core/cells/stresslet.hpp"
+#include "core/cells/suspension_summary.hpp"
 #include "core/cells/sym3.hpp"
 #include "core/run/cell_stages.hpp"
 #include "core/membrane/membrane_reference.hpp"
@@ -28,12 +29,6 @@ void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<V
                      const std::vector<Vec3>& q_on_fluid, const std::vector<Vec3>& v, double mu0, double lambda,
                      std::vector<cells::Sym3>& S);
 
-struct ParticleStress {
-  cells::Sym3 sigma;                  // (1/V_box) sum_c S_c
-  cells::SuspensionRheology rheology;  // mu_sp, N1, N2 (/ mu0 gamma_dot0)
-};
-ParticleStress particle_stress(const std::vector<cells::Sym3>& S, double box_volume, double mu0, double gamma_dot0);
-
 // Equivalent ellipsoid of every cell (exact polyhedral volume moments about the node mean).
 cells::VolumeMoments cell_volume_moments(const membrane::TriMesh& mesh, const Vec3* x, Vec3 origin);
 std::vector<cells::EquivalentEllipsoid> cell_shapes(const membrane::TriMesh& mesh, const std::vector<Vec3>& x);
@@ -41,32 +36,19 @@ std::vector<cells::EquivalentEllipsoid> cell_shapes(const membrane::TriMesh& mes
 // Current element areas, index c * ne + e.
 void element_areas(const membrane::TriMesh& mesh, const std::vector<Vec3>& x, std::vector<double>& area);
 
-// Area-weighted means over each cell's elements: sum_e A_e T_e / sum_e A_e.
-struct CellTensions {
-  double T1 = 0, T_iso = 0;
-};
-std::vector<CellTensions> cell_mean_tensions(int num_elements, const std::vector<double>& T1,
-                                             const std::vector<double>& T_iso,
-                                             const std::vector<double>& element_area);
+// Area-weighted means over each cell's elements (cells::CellTensions).
+std::vector<cells::CellTensions> cell_mean_tensions(int num_elements, const std::vector<double>& T1,
+                                                    const std::vector<double>& T_iso,
+                                                    const std::vector<double>& element_area);
 
 // The timeseries.csv observables of all cells from their state (shared by both backends, so the
 // summary arithmetic is written once): X node positions and F nodal forces on the fluid
 // (lattice units), v node velocities, T1 and T_iso per element [Gs]. mu_sp, N1, N2 from the
 // particle stress of all cells in the box volume V; D, a_max [a0], theta, T1, T_iso are means
-// over the cells in cell order (one cell: that cell's values).
-struct ObservableScales {
-  double a0, mu0, gamma_dot0, lambda, box_volume;
-};
+// over the cells in cell order (one cell: that cell's values): cells::combine_cells.
 run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
                                      const std::vector<Vec3>& F, const std::vector<Vec3>& v,
                                      const std::vector<double>& T1, const std::vector<double>& T_iso,
-                                     const ObservableScales& k);
-
-// The per-cell -> suspension tail of summarize_cells (also called by gpu::GpuObservables on its
-// downloaded per-cell results): particle stress of the S_c in cell order, then the means over the
-// cells of D, a_max / a0, theta, T1, T_iso (cell order, divided by the number of cells).
-run::CellObservables combine_cells(const std::vector<cells::Sym3>& S,
-                                   const std::vector<cells::EquivalentEllipsoid>& shapes,
-                                   const std::vector<CellTensions>& T, const ObservableScales& k);
+                                     const cells::ObservableScales& k);
 
 }  // namespace rbc::reference

@@ -1,14 +1,16 @@
 #pragma once
-// The reference cell stages (one or more cells sharing one reference mesh): Skalak or
-// neo-Hookean membrane with bending and volume constraint (reference/membrane_*), the
-// immersed boundary (reference/ibm_*), the interior indicator and tau field
-// (reference/interior_indicator), and the observables (reference/cell_observables).
+// The reference cell stages (one or more cells sharing one reference mesh) on the reference
+// fluid's host arrays: the primitives of run::CellStepper (core/run/cell_stepper.hpp, which owns
+// the order, the scales and the checkpoint records) written as plain loops -- Skalak or
+// neo-Hookean membrane with bending and volume constraint (reference/membrane_*), the immersed
+// boundary (reference/ibm_*), the interior indicator and tau field (reference/interior_indicator),
+// and the observables (reference/cell_observables).
 // Lengths: node positions X in lattice units (unwrapped); the membrane mechanics run in a0
 // units (X / a0) with tensions in Gs, so lattice forces are F = f * Gs * a0 (lattice units).
 #include <memory>
 
-#include "core/membrane/membrane_reference.hpp"
-#include "core/run/cell_stages.hpp"
+#include "core/cells/cell_setup.hpp"
+#include "core/run/cell_stepper.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
 #include "reference/ibm_node_update.hpp"
@@ -18,41 +20,13 @@
 
 namespace rbc::reference {
 
-// What a scene's cells start from, shared by both backends: the reference mesh (with its
-// reference state), the membrane parameters and the node positions (lattice units).
-struct CellSetup {
-  membrane::MembraneReference reference;
-  membrane::MembraneParameters parameters;
-  std::vector<Vec3> X;
-};
-CellSetup make_cell_setup(const scene::Scene& s, const LatticeUnits& u);
-
-class CellSystem final : public run::CellStages {
+class CellSystem final : public run::CellStepper {
  public:
   CellSystem(const scene::Scene& s, const LatticeUnits& u);
-  CellSystem(const scene::Scene& s, const LatticeUnits& u, CellSetup setup);
+  CellSystem(const scene::Scene& s, const LatticeUnits& u, cells::CellSetup setup);
 
-  // CellStages over the reference fluid's host arrays (FluidSolver::set_force_field,
-  // macroscopic, set_tau_field).
-  void start(FluidSolver& fluid) override;
-  void spread_forces(FluidSolver& fluid) override;
-  void advect(FluidSolver& fluid, const WallSpeeds& walls) override;
-  bool update_viscosity(FluidSolver& fluid) override;
-  run::CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) override;
   WallExchange wall_force() const override { return wall_force_; }
-  bool has_viscosity_contrast() const override { return lambda_ != 1.0; }
-  std::vector<std::string> stage_lines() const override;
-  double indicator_updates() const override { return indicator_updates_; }
   std::vector<Vec3> node_positions() const override { return X_; }
-  membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) override;
-  void save_state(FluidSolver& fluid, std::ostream& out) override;
-  void restore_state(FluidSolver& fluid, std::istream& in) override;
-
-  // The same stages on explicit host fields (tests drive a step by hand with these).
-  void spread_forces(std::vector<double>& force_field);                 // SoA 3N
-  void advect(const std::vector<double>& u, const WallSpeeds& walls);   // u SoA 3N
-  bool update_viscosity(std::vector<double>& tau);                      // N
-  run::CellObservables observe(const std::vector<double>& u, const WallSpeeds& walls);
 
   const std::vector<Vec3>& nodes() const { return X_; }
   // Spread with another implementation of the same field (the fast CPU backend's gather,
@@ -63,17 +37,30 @@ class CellSystem final : public run::CellStages {
   int num_cells() const { return static_cast<int>(X_.size() / mech_.num_nodes()); }
 
  private:
+  void attach(FluidSolver& fluid) override;
+  void membrane_forces(double x_scale, double F_scale) override;
+  void spread(FluidSolver& fluid) override;
+  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) override;
+  void project_volumes(double x_scale, double X_scale) override;
+  void check_markers() override;
+  double max_displacement() override;
+  void rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from) override;
+  run::CellObservables summarize(FluidSolver& fluid, const WallSpeeds& walls,
+                                 const cells::ObservableScales& k) override;
+  membrane::MembraneSnapshot snapshot(FluidSolver& fluid, const WallSpeeds& walls, double a0) override;
+  std::size_t marker_count() const override { return X_.size(); }
+  std::vector<Vec3> indicator_positions() const override { return X_at_indicator_; }
+  std::vector<double> spread_field(FluidSolver&) const override { return field_; }
+  void load_state(FluidSolver& fluid, std::vector<Vec3> X, std::vector<Vec3> X_ind,
+                  std::vector<double> field) override;
+
   Grid g_;
-  double a0_, Gs_, mu0_, gamma_dot0_, lambda_, tau0_, indicator_bound_;
-  bool volume_constraint_;
-  NodeIntegrator integrator_;
   MembraneMechanics mech_;
   std::unique_ptr<Spreading> spreader_;  // the scatter, or the fast CPU gather (same bits)
   InteriorIndicator indicator_;
   std::vector<Vec3> X_, X_at_indicator_;  // lattice coordinates
   std::vector<Vec3> x_a0_, f_, F_;        // a0 units; forces [Gs a0] and lattice
   std::vector<double> rho_, u_, field_, tau_;  // the fluid's fields as this backend sees them
-  double indicator_updates_ = 0;
   WallExchange wall_force_{};  // the last spread's direct force on the walls (core/ibm/wall_force.hpp)
 };
 

@@ -11,7 +11,7 @@ namespace rbc::reference {
 
 using namespace rbc::d3q19;
 
-LbmSolver::LbmSolver(const Grid& g, double tau0) : g_(g), N_(g.nodes()), tau0_(tau0) {
+LbmSolver::LbmSolver(const Grid& g, double tau0) : HostFluidSolver(g, tau0) {
   std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
   f_ = equilibrium_populations(g_, rho, u);  // fluid at rest
   f_next_.resize(f_.size());
@@ -54,12 +54,6 @@ void LbmSolver::pull(int x, int y, int z, const WallSpeeds& walls, double f[Q]) 
   }
 }
 
-Vec3 LbmSolver::force_at(std::size_t n) const {
-  if (force_mode_ == ForceMode::uniform) return F_uniform_;
-  if (force_mode_ == ForceMode::field) return {F_[n], F_[N_ + n], F_[2 * N_ + n]};
-  return {0, 0, 0};
-}
-
 // Collision with Guo forcing (paper eq. LB), BGK or TRT: core/lbm/collision.hpp.
 void LbmSolver::collide(double f[Q], std::size_t n) const {
   const double tau = tau_.empty() ? tau0_ : tau_[n];
@@ -94,59 +88,8 @@ void LbmSolver::step(const WallSpeeds& walls) {
   macroscopic_fresh_ = fuse_macroscopic_;
 }
 
-// rho and u at the current time from the stored f*: rho u = sum c_i f*_i - F/2.
-void LbmSolver::macroscopic(std::vector<double>& rho, std::vector<double>& u) const {
-  if (macroscopic_fresh_) {
-    rho = rho_;
-    u = u_;
-    return;
-  }
-  rho.assign(N_, 0.0);
-  u.assign(3 * N_, 0.0);
-#pragma omp parallel for schedule(static) if (N_ >= 4096)
-  for (std::size_t n = 0; n < N_; ++n) {
-    double f[Q];
-    for (int i = 0; i < Q; ++i) f[i] = f_[i * N_ + n];
-    const Vec3 F = force_at(n);
-    const auto m = lbm::moments_post_collision<double>(f, F.x, F.y, F.z);
-    rho[n] = m.rho;
-    u[n] = m.ux, u[N_ + n] = m.uy, u[2 * N_ + n] = m.uz;
-  }
-}
+// ---- state (the settings: core/lbm/host_fluid_solver.cpp) ---------------------------------------------------------------------
 
-// ---- state and settings ---------------------------------------------------------------------
-
-void LbmSolver::expect_macroscopic_every_step(bool on) {
-  fuse_macroscopic_ = on;
-  macroscopic_fresh_ = false;
-  rho_.assign(on ? N_ : 0, 0.0);
-  u_.assign(on ? 3 * N_ : 0, 0.0);
-}
-void LbmSolver::set_uniform_tau(double tau0) {
-  tau0_ = tau0;
-  tau_.clear();
-}
-void LbmSolver::set_tau_field(const std::vector<double>& tau) {
-  if (tau.size() != N_) throw std::invalid_argument("tau field size != nodes");
-  tau_ = tau;
-}
-void LbmSolver::set_no_force() {
-  macroscopic_fresh_ = false;
-  force_mode_ = ForceMode::none;
-  F_.clear();
-}
-void LbmSolver::set_uniform_force(Vec3 F) {
-  macroscopic_fresh_ = false;
-  force_mode_ = ForceMode::uniform;
-  F_uniform_ = F;
-  F_.clear();
-}
-void LbmSolver::set_force_field(const std::vector<double>& F) {
-  if (F.size() != 3 * N_) throw std::invalid_argument("force field size != 3*nodes");
-  macroscopic_fresh_ = false;
-  force_mode_ = ForceMode::field;
-  F_ = F;
-}
 void LbmSolver::set_populations(const std::vector<double>& f) {
   if (f.size() != Q * N_) throw std::invalid_argument("population array size != 19*nodes");
   macroscopic_fresh_ = false;

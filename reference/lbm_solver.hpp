@@ -9,47 +9,26 @@
 // from this one and gives the same bits.
 #include <vector>
 
-#include "core/lbm/fluid_solver.hpp"
+#include "core/lbm/host_fluid_solver.hpp"
 
 namespace rbc::reference {
 
-class LbmSolver final : public FluidSolver {
+// The settings (tau, collision, force) and their setters: core/lbm/host_fluid_solver.hpp.
+class LbmSolver final : public HostFluidSolver {
  public:
   explicit LbmSolver(const Grid& g, double tau0 = 1.0);
   std::string backend() const override { return "reference"; }
-  const Grid& grid() const override { return g_; }
-  void set_uniform_tau(double tau0) override;
-  void set_tau_field(const std::vector<double>& tau) override;
-  void set_collision(const lbm::Collision& c) override { collision_ = c; }
-  void set_no_force() override;
-  void set_uniform_force(Vec3 F) override;
-  void set_force_field(const std::vector<double>& F) override;
   void set_populations(const std::vector<double>& f) override;
   void get_populations(std::vector<double>& f) const override;
   void step(const WallSpeeds& walls) override;
-  WallExchange last_wall_exchange() const override { return exchange_; }
-  void macroscopic(std::vector<double>& rho, std::vector<double>& u) const override;
-  void expect_macroscopic_every_step(bool on) override;
 
  private:
+  const double* populations() const override { return f_.data(); }
   void pull(int x, int y, int z, const WallSpeeds& walls, double f[19]) const;
   void collide(double f[19], std::size_t n) const;
-  Vec3 force_at(std::size_t n) const;
   WallExchange wall_exchange(const WallSpeeds& walls) const;
 
-  Grid g_;
-  std::size_t N_;
   std::vector<double> f_, f_next_;  // post-collision populations, f[i * N + n]
-  double tau0_;
-  std::vector<double> tau_;         // empty: uniform tau0_
-  lbm::Collision collision_;
-  ForceMode force_mode_ = ForceMode::none;
-  Vec3 F_uniform_;
-  std::vector<double> F_;           // SoA force field when force_mode_ == field
-  bool fuse_macroscopic_ = false;   // step() also writes rho_, u_ (expect_macroscopic_every_step)
-  bool macroscopic_fresh_ = false;  // rho_, u_ belong to the current populations and force
-  std::vector<double> rho_, u_;
-  WallExchange exchange_;
 };
 
 }  // namespace rbc::reference

@@ -5,6 +5,7 @@
 #include "core/lane_sum.hpp"
 #include "core/membrane/cell_centroid.hpp"
 #include "core/membrane/volume_constraint.hpp"
+#include "core/membrane/volume_projection.hpp"
 
 namespace rbc::reference {
 
@@ -63,7 +64,7 @@ VolumeRestoreResult restore_volume(const membrane::MembraneReference& ref, Vec3*
   std::vector<Vec3> d, g;  // fixed direction d = dV/dx at the start; g = dV/dx at x + s d
   std::vector<Vec3> x_start;
   double s = 0.0;
-  while (std::fabs(V / V0 - 1.0) > rel_tol && r.iterations < max_iter) {
+  while (membrane::volume_projection_continues(V, V0, rel_tol, r.iterations, max_iter)) {
     if (r.iterations == 0) {  // only a cell that iterates needs them; at s = 0, g = d
       cell_volume_gradient(ref, x, d);
       x_start.assign(x, x + nn);
@@ -72,7 +73,7 @@ VolumeRestoreResult restore_volume(const membrane::MembraneReference& ref, Vec3*
     }
     const std::vector<Vec3>& gs = r.iterations == 0 ? d : g;
     const double dVds = lane_sum<double>(nn, [&](int i) { return dot(gs[i], d[i]); });
-    s -= (V - V0) / dVds;  // Newton step on V(s) = V0
+    s = membrane::volume_newton_step(s, V, V0, dVds);
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < nn; ++i) x[i] = x_start[i] + s * d[i];
     V = cell_volume(ref.mesh, x);

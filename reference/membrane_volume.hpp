@@ -8,6 +8,7 @@
 
 #include "core/membrane/membrane_reference.hpp"
 #include "core/membrane/tri_mesh.hpp"
+#include "core/membrane/volume_projection.hpp"
 #include "core/vec3.hpp"
 
 namespace rbc::reference {
@@ -28,8 +29,10 @@ struct VolumeRestoreResult {
 
 // Restore the volume of one cell to V0 to |V/V0 - 1| <= rel_tol (or max_iter Newton steps).
 VolumeRestoreResult restore_volume(const membrane::MembraneReference& ref, Vec3* x, double V0,
-                                   double rel_tol = 1e-14, int max_iter = 20);
+                                   double rel_tol = membrane::kVolumeTolerance,
+                                   int max_iter = membrane::kVolumeMaxNewton);
 // All cells of x (ncells * nn nodes) to the reference volume ref.volume0.
-void restore_volumes(const membrane::MembraneReference& ref, std::vector<Vec3>& x, double rel_tol = 1e-14);
+void restore_volumes(const membrane::MembraneReference& ref, std::vector<Vec3>& x,
+                     double rel_tol = membrane::kVolumeTolerance);
 
 }  // namespace rbc::reference

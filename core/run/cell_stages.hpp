@@ -1,8 +1,8 @@
 #pragma once
 // The cell stages of a coupled step as the run driver sees them (paper II.B): membrane forces
 // spread onto the lattice (immersed boundary), membrane nodes moved with the fluid, the viscosity
-// field rebuilt from the membranes, and the per-step observables. reference/cell_system.hpp is
-// the OpenMP implementation; the CUDA one plugs in here too.
+// field rebuilt from the membranes, and the per-step observables. core/run/cell_stepper.hpp
+// implements them once over backend primitives (reference/cell_system.hpp, gpu/device_cell_system.hpp).
 #include <istream>
 #include <ostream>
 #include <string>
@@ -43,7 +43,6 @@ class CellStages {
   // core/ibm/wall_force.hpp); zero under the mirror rule.
   virtual WallExchange wall_force() const = 0;
   virtual bool has_viscosity_contrast() const = 0;
-  virtual std::vector<std::string> stage_lines() const = 0;  // "name: detail"
   virtual double indicator_updates() const = 0;
   // All cells' membrane node positions (lattice units, unwrapped; cell c's nodes at
   // [c n, (c+1) n)), for the host-side profiles of core/cells/wall_layer.hpp. The GPU downloads.

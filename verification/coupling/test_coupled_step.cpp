@@ -86,13 +86,11 @@ TEST(CoupledStep, RelaxedCellInQuiescentFluidStaysPut) {
   run::initialise_at_rest(solver);
   reference::CellSystem cells(s, u);
   const auto X0 = cells.nodes();
-  std::vector<double> F, rho, vel;
+  cells.start(solver);
   for (int n = 0; n < 50; ++n) {
-    cells.spread_forces(F);
-    solver.set_force_field(F);
+    cells.spread_forces(solver);
     solver.step({0.0, 0.0});
-    solver.macroscopic(rho, vel);
-    cells.advect(vel, {0.0, 0.0});
+    cells.advect(solver, {0.0, 0.0});
   }
   double moved = 0;
   for (std::size_t i = 0; i < X0.size(); ++i) moved = std::max(moved, norm(cells.nodes()[i] - X0[i]));
@@ -107,13 +105,11 @@ TEST(CoupledStep, VolumeConstraintHoldsDuringShear) {
   run::initialise_at_rest(solver);
   reference::CellSystem cells(s, u);
   const ShearProtocol shear{false, 0.0, u.U_wall};
-  std::vector<double> F, rho, vel;
+  cells.start(solver);
   for (int n = 0; n < 200; ++n) {
-    cells.spread_forces(F);
-    solver.set_force_field(F);
+    cells.spread_forces(solver);
     solver.step(shear.walls(n + 0.5));
-    solver.macroscopic(rho, vel);
-    cells.advect(vel, shear.walls(n + 1.0));
+    cells.advect(solver, shear.walls(n + 1.0));
   }
   std::vector<Vec3> xa(cells.nodes().size());
   for (std::size_t i = 0; i < xa.size(); ++i) xa[i] = (1.0 / u.a0) * cells.nodes()[i];

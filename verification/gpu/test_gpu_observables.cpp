@@ -241,8 +241,8 @@ TEST(GpuObservables, MeanTensions) {
     std::vector<double> Ae;
     reference::element_areas(ref.mesh, s.x, Ae);
     std::vector<double> tg, tr;
-    for (const reference::CellTensions& t : gpu.cell_mean_tensions(s.T1, Ti, Ae)) tg.insert(tg.end(), {t.T1, t.T_iso});
-    for (const reference::CellTensions& t : reference::cell_mean_tensions(ref.topology.num_elements, s.T1, Ti, Ae))
+    for (const cells::CellTensions& t : gpu.cell_mean_tensions(s.T1, Ti, Ae)) tg.insert(tg.end(), {t.T1, t.T_iso});
+    for (const cells::CellTensions& t : reference::cell_mean_tensions(ref.topology.num_elements, s.T1, Ti, Ae))
       tr.insert(tr.end(), {t.T1, t.T_iso});
     expect_agree(tg, tr, label(m, nc) + " mean tensions", w);
   });
@@ -254,7 +254,7 @@ TEST(GpuObservables, SummarizeIsSummarizeCells) {
   Worst w;
   for_each_case(505u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables& gpu,
                          int nc, const State& s) {
-    const reference::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 64.0 * 48.0 * 96.0};
+    const cells::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 64.0 * 48.0 * 96.0};
     gpu::DeviceBuffer<Vec3> dX, dF, dv;
     gpu::DeviceBuffer<double> dT1, dT2;
     dX.upload(s.x);
@@ -280,7 +280,7 @@ TEST(GpuObservables, SummarizeNoCells) {
   RBC_REQUIRE_GPU();
   const membrane::MembraneReference ref = membrane::make_membrane_reference(membrane::make_icosphere(2, 1.0));
   gpu::GpuObservables gpu(ref);
-  const reference::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 1000.0};
+  const cells::ObservableScales k{4.5, 1.0 / 6.0, 2.5e-4, 5.0, 1000.0};
   const run::CellObservables o = gpu.summarize(nullptr, nullptr, nullptr, nullptr, nullptr, 0, k);
   const run::CellObservables r = reference::summarize_cells(ref, {}, {}, {}, {}, {}, k);
   EXPECT_EQ(o.mu_sp, r.mu_sp);
