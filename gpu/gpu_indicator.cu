@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/cells/column_crossing.hpp"
+#include "core/cells/column_fill.hpp"
 #include "core/cells/viscosity_contrast.hpp"
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
@@ -29,18 +30,17 @@ struct CellBox {
   RBC_HD_INLINE long long nodes() const { return empty() ? 0 : static_cast<long long>(ncx()) * ncz() * (y1 - y0 + 1); }
 };
 
-RBC_HD_INLINE int wrap(int i, int n) { return ((i % n) + n) % n; }
-RBC_HD_INLINE int first_column(double lo) { return static_cast<int>(ceil(lo - 0.5)); }
-RBC_HD_INLINE int last_column(double hi) { return static_cast<int>(floor(hi - 0.5)); }
-// std::min / std::max semantics (first argument on ties), so -0.0 and +0.0 go as on the host.
-RBC_HD_INLINE double min_of(double a, double b) { return b < a ? b : a; }
-RBC_HD_INLINE double max_of(double a, double b) { return a < b ? b : a; }
+using cells::first_column;
+using cells::last_column;
+using cells::max_of;
+using cells::min_of;
+using cells::wrap_index;
 
 RBC_HD_INLINE std::size_t box_node(const CellBox& b, long long k, const Grid& g) {
   const int ncx = b.ncx(), ncz = b.ncz();
   const int col = static_cast<int>(k % (static_cast<long long>(ncx) * ncz));
   const int y = b.y0 + static_cast<int>(k / (static_cast<long long>(ncx) * ncz));
-  return g.index(wrap(b.cx0 + col % ncx, g.nx), y, wrap(b.cz0 + col / ncx, g.nz));
+  return g.index(wrap_index(b.cx0 + col % ncx, g.nx), y, wrap_index(b.cz0 + col / ncx, g.nz));
 }
 
 // Per-cell bounding box of the nodes (minimum and maximum are exact in any order).
@@ -157,25 +157,15 @@ __global__ void __launch_bounds__(kBlock)
     }
     cy[m + 1] = y, cs[m + 1] = s;
   }
-  const int wx = wrap(ix, g.nx), wz = wrap(iz, g.nz);
-  const double ymax = g.ny;
-  int winding = 0;
-  for (int m = 0; m + 1 < n; ++m) {
-    winding += cs[m];
-    if (winding <= 0) continue;
-    const double lo = max_of(cy[m], 0.0), hi = min_of(cy[m + 1], ymax);  // clip at walls
-    if (hi <= lo) continue;
-    const int ya = max(0, static_cast<int>(floor(lo))), yb = min(g.ny - 1, static_cast<int>(ceil(hi)) - 1);
-    for (int y = ya; y <= yb; ++y) {
-      double& v = I[g.index(wx, y, wz)];
-      v = min_of(1.0, v + cells::interval_overlap(lo, hi, y));
-    }
-  }
+  const int wx = wrap_index(ix, g.nx), wz = wrap_index(iz, g.nz);
+  cells::fill_column(
+      n, [&](int m) { return cy[m]; }, [&](int m) { return cs[m]; }, g.ny,
+      [&](int y) -> double& { return I[g.index(wx, y, wz)]; });
 }
 
 // Do the node sets of two boxes intersect (columns periodic, rows not)?
 bool periodic_overlap(int a0, int a1, int b0, int b1, int n) {
-  const int la = a1 - a0 + 1, lb = b1 - b0 + 1, d = wrap(b0 - a0, n);
+  const int la = a1 - a0 + 1, lb = b1 - b0 + 1, d = wrap_index(b0 - a0, n);
   return d <= la - 1 || d + lb - 1 >= n;
 }
 bool boxes_overlap(const CellBox& a, const CellBox& b, const Grid& g) {

@@ -7,18 +7,16 @@
 #include <utility>
 
 #include "core/cells/column_crossing.hpp"
+#include "core/cells/column_fill.hpp"
 #include "core/cells/viscosity_contrast.hpp"
 
 namespace rbc::reference {
 
 using membrane::Tri;
 
-namespace {
-int wrap(int i, int n) { return ((i % n) + n) % n; }
-// Column centres c + 0.5 inside [lo, hi]: c in [ceil(lo - 0.5), floor(hi - 0.5)].
-int first_column(double lo) { return static_cast<int>(std::ceil(lo - 0.5)); }
-int last_column(double hi) { return static_cast<int>(std::floor(hi - 0.5)); }
-}  // namespace
+using cells::first_column;
+using cells::last_column;
+using cells::wrap_index;
 
 InteriorIndicator::InteriorIndicator(Grid grid) : grid_(grid), I_(grid.nodes(), 0.0), mark_(grid.nodes(), 0) {}
 
@@ -53,7 +51,7 @@ void InteriorIndicator::add_cell(const membrane::TriMesh& mesh, const Vec3* x) {
   // Nodes of the box (written, possibly with 0), deduplicated across cells.
   for (int k = 0; k < ncx * ncz; ++k)
     for (int y = y0; y <= y1; ++y) {
-      const std::size_t n = grid_.index(wrap(cx0 + k % ncx, grid_.nx), y, wrap(cz0 + k / ncx, grid_.nz));
+      const std::size_t n = grid_.index(wrap_index(cx0 + k % ncx, grid_.nx), y, wrap_index(cz0 + k / ncx, grid_.nz));
       if (!mark_[n]) {
         mark_[n] = 1;
         touched_.push_back(n);
@@ -81,7 +79,6 @@ void InteriorIndicator::add_cell(const membrane::TriMesh& mesh, const Vec3* x) {
       for (int ix = r[0]; ix <= r[1]; ++ix) entry[fill[(ix - cx0) + ncx * (iz - cz0)]++] = e;
   }
 
-  const double ymax = grid_.ny;
 #pragma omp parallel for schedule(dynamic, 8)
   for (int k = 0; k < ncx * ncz; ++k) {
     const int ix = cx0 + k % ncx, iz = cz0 + k / ncx;
@@ -95,18 +92,10 @@ void InteriorIndicator::add_cell(const membrane::TriMesh& mesh, const Vec3* x) {
     }
     if (cross.empty()) continue;
     std::sort(cross.begin(), cross.end());  // by y, then sign (exit first): total order on values
-    const int wx = wrap(ix, grid_.nx), wz = wrap(iz, grid_.nz);
-    int winding = 0;
-    for (std::size_t m = 0; m + 1 < cross.size(); ++m) {
-      winding += cross[m].second;
-      if (winding <= 0) continue;
-      const double a = std::max(cross[m].first, 0.0), b = std::min(cross[m + 1].first, ymax);  // clip at walls
-      if (b <= a) continue;
-      for (int y = std::max(0, static_cast<int>(std::floor(a))); y <= std::min(grid_.ny - 1, static_cast<int>(std::ceil(b)) - 1); ++y) {
-        double& I = I_[grid_.index(wx, y, wz)];
-        I = std::min(1.0, I + cells::interval_overlap(a, b, y));
-      }
-    }
+    const int wx = wrap_index(ix, grid_.nx), wz = wrap_index(iz, grid_.nz);
+    cells::fill_column(
+        static_cast<int>(cross.size()), [&](int m) { return cross[m].first; }, [&](int m) { return cross[m].second; },
+        grid_.ny, [&](int y) -> double& { return I_[grid_.index(wx, y, wz)]; });
   }
 }
 
