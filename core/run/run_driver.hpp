@@ -6,12 +6,12 @@
 //   summary.json     backend, threads, steps, wall_seconds, mlups, stages, lattice quantities
 //   fields_*.vti, cells_*.vtp, fields.pvd   VTK snapshots for ParaView: fluid, membranes
 //   phi_y.csv        cells: y, phi_y, phi_y_std over t >= t_end/2 (core/cells/wall_layer.hpp)
+#include <ostream>
 #include <string>
-
-#include "core/analysis/signal_quality.hpp"
 #include <utility>
 #include <vector>
 
+#include "core/analysis/signal_quality.hpp"
 #include "core/lbm/fluid_solver.hpp"
 #include "core/run/cell_stages.hpp"
 #include "core/scene/scene.hpp"
@@ -37,6 +37,7 @@ struct StagePlan {
   std::vector<Stage> run, left_out;
 };
 StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u);
+void print_stage_plan(const StagePlan& plan, std::ostream& o);  // the run header's "stages:" block
 
 struct RunResult {
   long long steps = 0;

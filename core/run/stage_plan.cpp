@@ -1,6 +1,7 @@
 // The stages a scene assembles and those it leaves out, with the reason (principle 4, docs/decisions.md):
 // printed at the start of a run and listed in summary.json (core/run/run_driver.hpp).
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "core/run/run_driver.hpp"
@@ -62,6 +63,14 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
   }
   if (!s.vtk) p.left_out.push_back({"vtk", "output.vtk = false"});
   return p;
+}
+
+void print_stage_plan(const StagePlan& plan, std::ostream& o) {
+  o << "stages:";
+  for (const auto& st : plan.run) o << " " << st.name;
+  o << "\n";
+  for (const auto& st : plan.run) o << "  + " << st.name << ": " << st.detail << "\n";
+  for (const auto& st : plan.left_out) o << "  - " << st.name << " (left out: " << st.detail << ")\n";
 }
 
 }  // namespace rbc::run
