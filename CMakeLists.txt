@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(rbcrheo VERSION 0.1.0 LANGUAGES CXX)
 
 # ---- options ---------------------------------------------------------------
-option(RBC_VERIFY "Verification build: -ffp-contract=off / --fmad=false, fixed-order reductions (DESIGN principle 2)" OFF)
+option(RBC_VERIFY "Verification build: -ffp-contract=off / --fmad=false, fixed-order reductions (principle 2, docs/decisions.md)" OFF)
 option(RBC_ENABLE_CUDA "Build gpu/ when a CUDA compiler is found" ON)
 option(BUILD_TESTING "Build the tests (verification/) and the benchmarks (benchmarks/)" ON)
 

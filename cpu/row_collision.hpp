@@ -3,7 +3,7 @@
 // core BGK or TRT collision with Guo forcing on packs of 4 nodes and on the tail one by one. Compiled twice
 // (GCC target_clones: AVX-512 x86-64-v4 and baseline x86-64) and chosen at run time; both clones execute
 // the same IEEE operations in the same order (no FMA contraction), so the bits do not depend
-// on which one runs (verification/lbm/test_simd_pack.cpp).
+// on which one runs (verification/cpu/test_simd_pack.cpp).
 #include <cstddef>
 
 namespace rbc::cpu {

@@ -2,8 +2,8 @@
 // Spreading as a gather (eq. delta_f, f(x_n) = sum_m F_m D(x_n - X_m)): the force on one lattice
 // node from its contributions, given as stencil slots s = 64 m + k, with the weights D[s] and
 // the marker forces F[m]. The sum is in fixed point (core/ibm/fixed_point_force.hpp), so it
-// does not depend on the order of the slots; reference/ibm_spreading.cpp and the GPU's sorted
-// gather (gpu/ibm_kernels.cuh) both call it.
+// does not depend on the order of the slots; the fast CPU gather (cpu/gather_spreading.cpp) and
+// the GPU's sorted gather (gpu/ibm_kernels.cuh) both call it.
 #include <cstddef>
 
 #include "core/ibm/fixed_point_force.hpp"
