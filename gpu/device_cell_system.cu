@@ -250,6 +250,10 @@ membrane::MembraneSnapshot DeviceCellSystem::snapshot(FluidSolver& fluid, const 
                                           std::move(v));
 }
 
+std::vector<double> DeviceCellSystem::indicator_field() const {
+  return indicator_updates() > 0 ? d_->indicator.field() : std::vector<double>{};
+}
+
 std::size_t DeviceCellSystem::marker_count() const { return static_cast<std::size_t>(d_->M); }
 
 std::vector<Vec3> DeviceCellSystem::indicator_positions() const {

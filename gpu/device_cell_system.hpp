@@ -44,6 +44,7 @@ class DeviceCellSystem final : public run::CellStepper {
 
   WallExchange wall_force() const override;  // downloads the per-marker forces (synchronises)
   std::vector<Vec3> node_positions() const override { return nodes(); }
+  std::vector<double> indicator_field() const override;  // downloads (synchronises)
 
   int num_cells() const;
   int num_markers() const;

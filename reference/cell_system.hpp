@@ -27,6 +27,9 @@ class CellSystem final : public run::CellStepper {
 
   WallExchange wall_force() const override { return wall_force_; }
   std::vector<Vec3> node_positions() const override { return X_; }
+  std::vector<double> indicator_field() const override {
+    return indicator_updates() > 0 ? indicator_.field() : std::vector<double>{};
+  }
 
   const std::vector<Vec3>& nodes() const { return X_; }
   // Spread with another implementation of the same field (the fast CPU backend's gather,

@@ -52,6 +52,11 @@ class CellStages {
   // (as observe does), and per element J_s, T1, T_iso from membrane::make_membrane_snapshot on
   // the host. The GPU downloads positions and velocities, so both backends write the same bytes.
   virtual membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) = 0;
+  // For the fluid's VTK snapshot: the interior indicator I of the last rebuild (one per node;
+  // empty without viscosity contrast), and the force field last spread (SoA, 3 per node; empty
+  // before the first spread). The GPU downloads both.
+  virtual std::vector<double> indicator_field() const = 0;
+  virtual std::vector<double> force_field(FluidSolver& fluid) = 0;
   // Checkpoints (core/run/checkpoint.hpp), taken between steps: what a resumed run needs to go on
   // bit for bit -- the node positions, those of the last indicator rebuild, the rebuild count,
   // and the force field last spread onto the fluid (it enters the velocity of the current time).

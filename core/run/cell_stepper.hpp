@@ -28,6 +28,7 @@ class CellStepper : public CellStages {
   bool update_viscosity(FluidSolver& fluid) final;
   CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) final;
   membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) final;
+  std::vector<double> force_field(FluidSolver& fluid) final { return spread_field(fluid); }
   // X, the positions of the last rebuild, the rebuild count, the force field last spread.
   void save_state(FluidSolver& fluid, std::ostream& out) final;
   void restore_state(FluidSolver& fluid, std::istream& in) final;
@@ -67,6 +68,7 @@ class CellStepper : public CellStages {
   virtual std::size_t marker_count() const = 0;
   virtual std::vector<Vec3> indicator_positions() const = 0;
   virtual std::vector<double> spread_field(FluidSolver& fluid) const = 0;
+  // (indicator_field() of CellStages: I of the last rebuild, empty before one.)
   virtual void load_state(FluidSolver& fluid, std::vector<Vec3> X, std::vector<Vec3> X_ind,
                           std::vector<double> field) = 0;
 

@@ -180,7 +180,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     if (s.vtk && next_vtk > 0 && n + 1 >= next_vtk) {
       next_vtk += s.vtk_interval * u.steps_per_strain;
       write_vtk_snapshot(opt.out_dir, vtk_index++, strain_at(n + 1), solver, u, cells, shear.walls(n + 1.0), triangles,
-                         snapshots);
+                         s.vtk_force, snapshots);
     }
     if (progress.due()) {
       ts_file->flush();  // rows on disk as the run goes (tail -f timeseries.csv)
@@ -218,7 +218,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   // The final state, unless the loop's last snapshot was of it (t_end a multiple of vtk_interval).
   if (s.vtk && (snapshots.empty() || snapshots.back().first != strain_at(u.total_steps)))
     write_vtk_snapshot(opt.out_dir, vtk_index++, strain_at(u.total_steps), solver, u, cells,
-                       shear.walls(static_cast<double>(u.total_steps)), triangles, snapshots);
+                       shear.walls(static_cast<double>(u.total_steps)), triangles, s.vtk_force, snapshots);
 
   // After the loop, from the rows (core/run/post_processing.hpp).
   const VelocityProfile vprofile = compare_with_stokes_layer(s, u, g, st, window, cells != nullptr, opt.out_dir, r);

@@ -17,12 +17,19 @@ std::string snapshot_file(const char* stem, std::size_t index, const char* ext) 
 
 void write_vtk_snapshot(const std::string& dir, int index, double strain, FluidSolver& solver, const LatticeUnits& u,
                         CellStages* cells, const WallSpeeds& walls, const std::vector<membrane::Tri>& triangles,
-                        std::vector<std::pair<double, std::string>>& snapshots) {
-  std::vector<double> rho, vel;
+                        bool with_force, std::vector<std::pair<double, std::string>>& snapshots) {
+  std::vector<double> rho, vel, I, F;
   solver.macroscopic(rho, vel);
   for (double& v : vel) v /= u.U_wall;  // velocity over the wall-speed amplitude
+  std::vector<io::VtkField> fields{{"rho", 1, &rho}, {"u_over_Uwall", 3, &vel}};
+  if (cells && !(I = cells->indicator_field()).empty()) fields.push_back({"indicator", 1, &I});
+  if (cells && with_force) {
+    F = cells->force_field(solver);
+    if (F.empty()) F.assign(3 * solver.grid().nodes(), 0.0);  // nothing spread yet
+    fields.push_back({"force", 3, &F});
+  }
   const std::string name = snapshot_file("fields", index, "vti");
-  io::write_vti(dir + "/" + name, solver.grid(), u.a0, {{"rho", 1, &rho}, {"u_over_Uwall", 3, &vel}});
+  io::write_vti(dir + "/" + name, solver.grid(), u.a0, fields);
   if (cells) {
     const Grid& g = solver.grid();
     io::write_membrane_vtp(dir + "/" + snapshot_file("cells", index, "vtp"), triangles,

@@ -1,5 +1,6 @@
 #pragma once
-// One VTK snapshot of a run (docs/run-directory.md): the fluid's fields_N.vti (rho, u/U_wall),
+// One VTK snapshot of a run (docs/run-directory.md): the fluid's fields_N.vti (rho, u/U_wall;
+// with viscosity contrast the indicator I; with output.vtk_force the spread force density),
 // with cells the membranes' cells_N.vtp (core/io/membrane_vtp.hpp), then fields.pvd listing
 // every snapshot so far, so that ParaView opens one file and plays the run.
 #include <string>
@@ -17,6 +18,6 @@ namespace rbc::run {
 // this one is appended. cells may be nullptr (cell-free); triangles: one cell's mesh.
 void write_vtk_snapshot(const std::string& dir, int index, double strain, FluidSolver& solver, const LatticeUnits& u,
                         CellStages* cells, const WallSpeeds& walls, const std::vector<membrane::Tri>& triangles,
-                        std::vector<std::pair<double, std::string>>& snapshots);
+                        bool with_force, std::vector<std::pair<double, std::string>>& snapshots);
 
 }  // namespace rbc::run

@@ -41,6 +41,7 @@ struct Scene {
   std::string spreading = "tiled";
   // [output]
   bool vtk = true;
+  bool vtk_force = false;  // the spread force density in each .vti (24 B per node)
   double vtk_interval = 0, progress_seconds = 2;
   double checkpoint_interval = 0;  // strain between checkpoints; 0: none (core/run/checkpoint.hpp)
 

@@ -100,6 +100,9 @@ std::vector<KeySpec> build() {
            "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
       // [output]
       boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML snapshots for ParaView: the fluid fields and, with cells, the membranes (fields.pvd)"),
+      boolean("output", "vtk_force", &Scene::vtk_force, "false",
+              "with cells: also the force density spread onto the lattice (Guo's F, lattice units) in each "
+              "fields_N.vti, 24 B per node; with lambda != 1 the viscosity indicator I is always there"),
       real("output", "vtk_interval", &Scene::vtk_interval, "strain", "0.0", 0, false, 1e7, false,
            "strain between VTK snapshots; 0 = final snapshot only"),
       real("output", "progress_seconds", &Scene::progress_seconds, "s", "2.0", 0, true, 3600, false,

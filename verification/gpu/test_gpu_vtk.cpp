@@ -42,7 +42,8 @@ std::string slurp(const std::string& path) {
 // The run contract of `rbcrheo run` on one backend, into dir.
 void run_backend(bool gpu, const std::string& dir) {
   std::vector<std::string> sets = test::kThreeCells;
-  for (const char* kv : {"output.vtk=true", "output.vtk_interval=0.25", "shear.t_end=0.5"}) sets.push_back(kv);
+  for (const char* kv : {"output.vtk=true", "output.vtk_interval=0.25", "shear.t_end=0.5", "output.vtk_force=true"})
+    sets.push_back(kv);
   const auto s = scene::load_scene_text(test::kSmallRbcSaos, "vtk", sets);
   const auto u = derive_units(s);
   std::unique_ptr<FluidSolver> solver;
@@ -98,5 +99,16 @@ TEST(GpuVtk, MembraneSnapshotsAgree) {
     // A Float32 value moves by at most one unit in the last place (6e-8 relative) when the double
     // behind it moves by 1e-13; tensions amplify the position difference by about C = 100.
     for (double d : {dp, dv, dj, dt, d1}) EXPECT_LE(d, 1e-6) << f;
+  }
+  // The fluid's snapshots with the indicator (lambda = 5) and the spread force: the same bytes
+  // in the verification build; in the fast build the same size (the values differ in the last
+  // bits of rho, u and F, as the coupled time series do: docs/gpu.md).
+  for (const char* f : {"fields_000000.vti", "fields_000001.vti"}) {
+    const std::string ref = slurp(base + "ref/" + f), dev = slurp(base + "gpu/" + f);
+    ASSERT_FALSE(ref.empty()) << f;
+    EXPECT_NE(ref.find("Name=\"indicator\""), std::string::npos) << f;
+    EXPECT_NE(ref.find("Name=\"force\""), std::string::npos) << f;
+    EXPECT_EQ(dev.size(), ref.size()) << f;
+    if (kExact) EXPECT_TRUE(dev == ref) << f << ": GPU and reference .vti differ";
   }
 }

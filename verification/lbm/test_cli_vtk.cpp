@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -93,7 +94,73 @@ std::map<std::string, double> row_at(const fs::path& csv, double t) {
   return {};
 }
 
+// One array of a .vti as core/io/vtk_writer.cpp writes it (raw appended Float64, UInt64 byte
+// counts, vectors interleaved): name -> values, in the file's order.
+std::map<std::string, std::vector<double>> read_vti(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  const std::string text = b.str();
+  const std::size_t data = text.find("<AppendedData encoding=\"raw\">\n_");
+  std::map<std::string, std::vector<double>> out;
+  if (data == std::string::npos) return out;
+  const std::size_t base = text.find('_', data) + 1;
+  for (std::size_t at = text.find("<DataArray "); at < data; at = text.find("<DataArray ", at + 1)) {
+    const std::string line = text.substr(at, text.find('>', at) - at);
+    const std::size_t off = base + std::stoull(attribute(line, "offset"));
+    std::uint64_t bytes = 0;
+    std::memcpy(&bytes, text.data() + off, sizeof bytes);
+    std::vector<double> v(bytes / sizeof(double));
+    std::memcpy(v.data(), text.data() + off + sizeof bytes, bytes);
+    out[attribute(line, "Name")] = std::move(v);
+  }
+  return out;
+}
+
 }  // namespace
+
+// The fluid's snapshot with cells (docs/run-directory.md, "VTK snapshots"): the default scene's
+// lambda = 5 puts the interior indicator I in every .vti, output.vtk_force the spread force.
+// I is in [0, 1], and its sum is the cells' volume: each column adds the exact length of its
+// line inside a cell (decision 22), so the sum is the midpoint rule in x and z over the cells'
+// cross-section, second order in dx/a0: measured +4.2% at the default a0 = 4 (level-2 RBC) and
+// +1.0% at a0 = 8 (level 3), a ratio of 4.1; the bound is 6% at a0 = 4. The
+// membrane force of a closed cell sums to zero (its energy is translation invariant), and the
+// spreading moves the sum only by the fixed-point rounding, ~1e-17 of the largest force per
+// contribution (docs/method/03-immersed-boundary.md, 3.4): |sum F| <= 1e-12 sum |F|.
+TEST(Cli, VtkFluidSnapshotHoldsTheIndicatorAndTheSpreadForce) {
+  const fs::path dir = fresh("fields"), plain = fresh("fields_plain");
+  std::string out;
+  ASSERT_EQ(run_cmd(std::string(RBCRHEO_EXE) + " " + kThreeCellRun + dir.string() + " --set output.vtk_force=true",
+                    &out), 0) << out;
+  const auto f = read_vti(dir / "fields_000000.vti");
+  ASSERT_TRUE(f.count("rho") && f.count("u_over_Uwall") && f.count("indicator") && f.count("force")) << out;
+  const std::size_t N = f.at("rho").size();
+  ASSERT_EQ(f.at("indicator").size(), N);
+  ASSERT_EQ(f.at("force").size(), 3 * N);
+  double volume = 0;
+  for (double I : f.at("indicator")) {
+    ASSERT_TRUE(I >= 0.0 && I <= 1.0) << I;
+    volume += I;
+  }
+  const auto ref = reference_of(dir);
+  const double a0 = scene::load_scene((dir / "scene.toml").string()).a0_nodes;
+  const double want = 3 * ref.volume0 * a0 * a0 * a0;
+  std::printf("[vtk] sum of I %.6g, 3 V0 a0^3 %.6g (%.2f%%)\n", volume, want, 100 * (volume / want - 1));
+  EXPECT_NEAR(volume / want, 1.0, 0.06);
+  double sum[3] = {0, 0, 0}, total = 0;
+  for (std::size_t n = 0; n < N; ++n)
+    for (int c = 0; c < 3; ++c) sum[c] += f.at("force")[3 * n + c], total += std::fabs(f.at("force")[3 * n + c]);
+  EXPECT_GT(total, 0.0);
+  for (double s : sum) EXPECT_LE(std::fabs(s), 1e-12 * total) << s << " of " << total;
+  ASSERT_EQ(run_cmd(std::string(RBCRHEO_EXE) + " " + kThreeCellRun + plain.string(), &out), 0) << out;
+  const auto g = read_vti(plain / "fields_000000.vti");
+  EXPECT_TRUE(g.count("indicator"));
+  EXPECT_FALSE(g.count("force")) << "the force density only with output.vtk_force";
+  EXPECT_EQ(g.at("indicator"), f.at("indicator"));
+  fs::remove_all(dir);
+  fs::remove_all(plain);
+}
 
 // Every snapshot: fields_N.vti and cells_N.vtp, both in fields.pvd at its time step (parts 0 and
 // 1); the .vtp has one piece per cell, cells x mesh nodes points with their cell_id, and triangles
