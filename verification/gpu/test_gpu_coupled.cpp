@@ -23,6 +23,7 @@
 #include "reference/cell_system.hpp"
 #include "reference/lbm_solver.hpp"
 #include "verification/coupling/coupled_scenes.hpp"
+#include "verification/gpu/coupled_backend.hpp"
 #include "verification/gpu/gpu_test_util.hpp"
 
 using namespace rbc;
@@ -72,20 +73,11 @@ Run run(const char* text, const std::vector<std::string>& sets, bool gpu, const 
         long long stop_after = 0) {
   const auto s = scene::load_scene_text(text, "coupled", sets);
   const auto u = derive_units(s);
-  std::unique_ptr<FluidSolver> solver;
-  std::unique_ptr<run::CellStages> cells;
-  if (gpu) {
-    solver = gpu::make_lbm_solver(u.grid, u.tau0);
-    cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
-  } else {
-    solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
-    cells = std::make_unique<reference::CellSystem>(s, u);
-  }
-  run::initialise_at_rest(*solver);
+  test::CoupledBackend b = test::make_coupled_backend(gpu, s, u);
   run::RunOptions opt{dir, omp_get_max_threads(), false};
   opt.resume = resume;
   opt.stop_after_steps = stop_after;
-  const run::RunResult r = run::run_scene(s, u, *solver, opt, cells.get());
+  const run::RunResult r = run::run_scene(s, u, *b.solver, opt, b.cells.get());
   auto slurp = [&](const char* f) {
     std::ifstream in(dir + "/" + f);
     std::stringstream b;

@@ -25,6 +25,7 @@
 #include "reference/cell_system.hpp"
 #include "reference/lbm_solver.hpp"
 #include "verification/coupling/coupled_scenes.hpp"
+#include "verification/gpu/coupled_backend.hpp"
 #include "verification/gpu/gpu_test_util.hpp"
 
 using namespace rbc;
@@ -46,18 +47,9 @@ void run_backend(bool gpu, const std::string& dir) {
     sets.push_back(kv);
   const auto s = scene::load_scene_text(test::kSmallRbcSaos, "vtk", sets);
   const auto u = derive_units(s);
-  std::unique_ptr<FluidSolver> solver;
-  std::unique_ptr<run::CellStages> cells;
-  if (gpu) {
-    solver = gpu::make_lbm_solver(u.grid, u.tau0);
-    cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
-  } else {
-    solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
-    cells = std::make_unique<reference::CellSystem>(s, u);
-  }
-  run::initialise_at_rest(*solver);
+  test::CoupledBackend b = test::make_coupled_backend(gpu, s, u);
   std::filesystem::remove_all(dir);
-  run::run_scene(s, u, *solver, run::RunOptions{dir, omp_get_max_threads(), false}, cells.get());
+  run::run_scene(s, u, *b.solver, run::RunOptions{dir, omp_get_max_threads(), false}, b.cells.get());
 }
 
 // max |a - b| / max |b| over one array.
