@@ -1,5 +1,7 @@
 #include "apps/backend_factory.hpp"
 
+#include <stdexcept>
+
 #include "core/input_error.hpp"
 #include "core/run/provenance.hpp"
 #include "reference/cell_system.hpp"
@@ -14,6 +16,39 @@
 #endif
 
 namespace rbc::app {
+
+std::string host_loops(const std::string& backend, bool estimate_only) {
+  (void)estimate_only;  // used only in a build without CUDA
+  if (backend == "reference" || backend == "gpu") {
+#ifndef RBC_HAVE_CUDA
+    if (backend == "gpu" && !estimate_only)
+      throw InputError("--backend gpu: this build has no CUDA backend (configure with a CUDA compiler); allowed: cpu, reference");
+#endif
+    return backend;
+  }
+  if (backend == "cpu") {
+#ifdef RBC_HAVE_FAST_CPU
+    return "cpu";
+#else
+    return "reference";  // no x86-64 clones: the reference is the CPU backend
+#endif
+  }
+  throw InputError("--backend " + backend + ": unknown backend; allowed: cpu, reference, gpu");
+}
+
+std::vector<memory::MemoryLimit> device_memory_limits(const std::string& backend) {
+  std::vector<memory::MemoryLimit> out;
+  if (host_loops(backend) != "gpu") return out;
+#ifdef RBC_HAVE_CUDA
+  std::string why;
+  if (!gpu::device_available(&why)) throw std::runtime_error("--backend gpu: " + why);
+  const gpu::DeviceMemory m = gpu::device_memory();
+  out.push_back({"free device memory (cudaMemGetInfo, " + gpu::device_description() + ")",
+                 static_cast<double>(m.total), static_cast<double>(m.total - m.free), false});
+#endif
+  if (auto l = memory::environment_limit("RBCRHEO_DEVICE_MEMORY_LIMIT_BYTES")) out.push_back(*l);
+  return out;
+}
 
 std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0) {
   if (backend == "reference") return std::make_unique<reference::LbmSolver>(g, tau0);

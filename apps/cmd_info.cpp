@@ -1,12 +1,15 @@
-// `rbcrheo info SCENE [--set k=v ...]`: the derived lattice quantities and stability numbers.
-// `rbcrheo info --keys` prints every scene key (the body of docs/scenes.md); `--json` one object.
+// `rbcrheo info SCENE [--set k=v ...] [--backend cpu|reference|gpu]`: the derived lattice
+// quantities, the stability numbers and the memory estimates (docs/memory.md; the host's for that
+// backend). `rbcrheo info --keys` prints every scene key (the body of docs/scenes.md); `--json` one object.
 #include <iostream>
 
+#include "apps/backend_factory.hpp"
 #include "apps/commands.hpp"
 #include "core/analysis/json_writer.hpp"
 #include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
 #include "core/io/lattice_json.hpp"
+#include "core/memory/memory_model.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/scene_schema.hpp"
@@ -17,8 +20,9 @@ namespace rbc::app {
 namespace {
 
 // `rbcrheo info --json`: the scene's name, the lattice object of summary.json, the run length,
-// the stability numbers, the cells, the GPU memory estimate, the stages and the warnings.
-void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::StagePlan& plan) {
+// the stability numbers, the cells, the memory estimates, the stages and the warnings.
+void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::StagePlan& plan,
+                     const std::string& loops) {
   analysis::JsonWriter j(std::cout, /*pretty=*/false);
   j.begin_object();
   j.field("scene", s.name);
@@ -34,7 +38,9 @@ void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::St
   } else {
     j.field("cells", 0);
   }
-  j.field("gpu_memory_gb", gpu_memory_estimate(s, u) * 1e-9);
+  j.field("gpu_memory_gb", memory::device_memory_estimate(s, u).total * 1e-9);
+  j.field("host_memory_gb", memory::host_memory_estimate(s, u, loops).total * 1e-9);
+  j.field("host_memory_backend", loops);
   std::vector<std::string> run, out;
   for (const auto& st : plan.run) run.push_back(st.name);
   for (const auto& st : plan.left_out) out.push_back(st.name);
@@ -50,12 +56,15 @@ Command add_info_command(CLI::App& root) {
   struct Opts {
     std::string scene;
     std::vector<std::string> sets;
+    std::string backend = "cpu";
     bool keys = false, json = false;
   };
   auto o = std::make_shared<Opts>();
   app->add_option("scene", o->scene, "scene TOML file, or 'default' for the built-in scene");
   app->add_option("--set", o->sets, "override a scene key: section.key=value (repeatable)");
   app->add_flag("--keys", o->keys, "list every scene key with unit, default and range (markdown)");
+  app->add_option("--backend", o->backend, "the backend whose host memory the estimate counts: cpu (the default), "
+                  "reference or gpu (docs/memory.md)");
   app->add_flag("--json", o->json, "print one JSON object (lattice quantities, stability numbers, stages)");
   return {app, [o]() {
             if (o->keys) {
@@ -66,11 +75,12 @@ Command add_info_command(CLI::App& root) {
             const auto s = scene::load_scene(o->scene, o->sets);
             const auto u = derive_units(s);
             const auto plan = run::assemble_stages(s, u);
+            const std::string loops = host_loops(o->backend, /*estimate_only=*/true);
             if (o->json) {
-              print_info_json(s, u, plan);
+              print_info_json(s, u, plan, loops);
               return 0;
             }
-            std::cout << describe_units(s, u);
+            std::cout << describe_units(s, u) << memory::describe_memory(s, u, loops);
             std::cout << "  stages:";
             for (const auto& st : plan.run) std::cout << " " << st.name;
             std::cout << "\n  left out:";

@@ -9,12 +9,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <iostream>
+#include <memory>
+#include <new>
+#include <stdexcept>
 
 #include "apps/backend_factory.hpp"
 #include "apps/commands.hpp"
 #include "core/input_error.hpp"
+#include "core/memory/memory_check.hpp"
 #include "core/run/run_directory.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/run/stop_signal.hpp"
@@ -39,23 +42,57 @@ void add_common_options(CLI::App* app, RunArgs& a) {
   app->add_flag("--quiet", a.quiet, "no progress line");
 }
 
+// Empties a run directory after an allocation failed (it was new or empty when claimed, so all in
+// it is this run's; one this run created goes too); returns what became of it, for the message.
+std::string discard_run_directory(const std::string& dir, bool existed) {
+  std::error_code ec;
+  if (!existed) {
+    std::filesystem::remove_all(dir, ec);
+    return ec ? "the run directory " + dir + " could not be removed (" + ec.message() + ")"
+              : "nothing was kept: the run directory " + dir + " was removed";
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) std::filesystem::remove_all(e.path(), ec);
+  return ec ? "the run directory " + dir + " could not be emptied (" + ec.message() + ")"
+            : "nothing was kept: the run directory " + dir + " was emptied";
+}
+
 // Runs the scene (resume: from out/checkpoint.bin) and prints what it measured.
 int execute(const scene::Scene& s, const RunArgs& a, bool resume) {
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + ": allowed 1 or more (0 = all cores)");
   const auto u = derive_units(s);
+  const std::string loops = host_loops(a.backend);  // an unknown backend: exit 2 here
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const int threads = omp_get_max_threads();
-  auto solver = make_fluid_solver(a.backend, u.grid, u.tau0);
-  std::unique_ptr<run::CellStages> cells;
-  if (s.has_cells()) cells = make_cell_stages(a.backend, s, u);
+  // Memory before anything is allocated or written (docs/memory.md): refused (exit 2) or warned.
+  for (const auto& w : memory::check_memory(s, u, loops, threads, memory::host_memory_limits(),
+                                            device_memory_limits(a.backend)))
+    std::cerr << "warning: " << w << "\n";
   run::RunOptions opt{a.out.empty() ? "runs/" + s.name : a.out, threads, !a.quiet};
   opt.resume = resume;
-  if (!resume) run::claim_run_directory(opt.out_dir, a.overwrite);
-  run::install_stop_handlers();
-  std::cerr << describe_units(s, u);
-  std::cerr << "backend: " << solver->backend() << ", threads: " << threads << ", out: " << opt.out_dir << "\n";
-  run::initialise_at_rest(*solver);
-  const auto r = run::run_scene(s, u, *solver, opt, cells.get());
+  const bool existed = std::filesystem::exists(opt.out_dir);
+  bool claimed = false;
+  std::unique_ptr<FluidSolver> solver;
+  std::unique_ptr<run::CellStages> cells;
+  run::RunResult r;
+  try {
+    solver = make_fluid_solver(a.backend, u.grid, u.tau0);
+    if (s.has_cells()) cells = make_cell_stages(a.backend, s, u);
+    run::initialise_at_rest(*solver);
+    if (!resume) run::claim_run_directory(opt.out_dir, a.overwrite);
+    claimed = !resume;
+    run::install_stop_handlers();
+    std::cerr << describe_units(s, u) << memory::describe_memory(s, u, loops);
+    std::cerr << "backend: " << solver->backend() << ", threads: " << threads << ", out: " << opt.out_dir << "\n";
+    r = run::run_scene(s, u, *solver, opt, cells.get());
+  } catch (const std::bad_alloc& e) {  // the estimate fitted, the system disagreed (exit 1)
+    cells.reset();
+    solver.reset();
+    const std::string dir = claimed ? discard_run_directory(opt.out_dir, existed)
+                            : resume ? "the run directory " + opt.out_dir + " keeps its checkpoints: `rbcrheo resume` "
+                                           "goes on from the last one"
+                                     : "nothing was written";
+    throw std::runtime_error(memory::allocation_failure_message(s, u, loops, e.what(), dir));
+  }
   if (r.resumed_from_step >= 0)
     std::printf("resumed at step %lld (t = %g) from the checkpoint in %s\n", r.resumed_from_step,
                 r.resumed_from_step * u.gamma_dot0, opt.out_dir.c_str());

@@ -1,5 +1,6 @@
 // rbcrheo: RBC-suspension rheology in oscillatory shear (LBM + IBM + FEM membranes).
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "apps/commands.hpp"
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const rbc::InputError& e) {
     std::cerr << "rbcrheo: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc& e) {  // run and resume say more, with the figures (docs/memory.md)
+    std::cerr << "rbcrheo: failure: out of memory: an allocation failed (" << e.what() << "); docs/memory.md\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "rbcrheo: failure: " << e.what() << "\n";
     return 1;

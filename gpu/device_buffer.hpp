@@ -3,11 +3,25 @@
 #include <cuda_runtime.h>
 
 #include <cstddef>
+#include <new>
+#include <string>
 #include <vector>
 
 #include "gpu/cuda_check.hpp"
 
 namespace rbc::gpu {
+
+// cudaMalloc found no room: a std::bad_alloc, so that `rbcrheo run` reports it as a host
+// allocation that fails (core/memory/memory_check.hpp, docs/memory.md) and not as a CUDA error.
+class DeviceOutOfMemory : public std::bad_alloc {
+ public:
+  explicit DeviceOutOfMemory(std::size_t bytes)
+      : what_("cudaMalloc of " + std::to_string(bytes) + " bytes: out of device memory") {}
+  const char* what() const noexcept override { return what_.c_str(); }
+
+ private:
+  std::string what_;
+};
 
 template <class T>
 class DeviceBuffer {
@@ -29,7 +43,15 @@ class DeviceBuffer {
     if (p_) RBC_CUDA_CHECK(cudaFree(p_));
     p_ = nullptr;
     n_ = n;
-    if (n) RBC_CUDA_CHECK(cudaMalloc(&p_, n * sizeof(T)));
+    if (!n) return;
+    const cudaError_t e = cudaMalloc(&p_, n * sizeof(T));
+    if (e == cudaErrorMemoryAllocation) {
+      (void)cudaGetLastError();  // clear it: the context stays usable
+      p_ = nullptr;
+      n_ = 0;
+      throw DeviceOutOfMemory(n * sizeof(T));
+    }
+    RBC_CUDA_CHECK(e);
   }
   void clear() { resize(0); }
   void upload(const std::vector<T>& h) {

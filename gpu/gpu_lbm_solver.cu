@@ -198,6 +198,12 @@ bool device_available(std::string* why) {
   return true;
 }
 
+DeviceMemory device_memory() {
+  DeviceMemory m;
+  RBC_CUDA_CHECK(cudaMemGetInfo(&m.free, &m.total));
+  return m;
+}
+
 std::string device_description() {
   if (!device_available()) return "no CUDA device";
   cudaDeviceProp p{};

@@ -1,5 +1,6 @@
 #pragma once
 // CUDA lattice-Boltzmann solver behind the FluidSolver interface (host header: no CUDA types).
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,13 @@ std::unique_ptr<FluidSolver> make_lbm_solver(const Grid& g, double tau0, Storage
 
 // True when a CUDA device can be used; otherwise `why` says what is missing.
 bool device_available(std::string* why = nullptr);
+// Free and total memory of device 0 [bytes] (cudaMemGetInfo, after the context is created, so the
+// context's own memory is no longer free): what `rbcrheo run --backend gpu` checks the scene's
+// device estimate against (core/memory/memory_check.hpp, docs/memory.md).
+struct DeviceMemory {
+  std::size_t free = 0, total = 0;
+};
+DeviceMemory device_memory();
 // "NVIDIA H100 80GB HBM3 (sm_90, 132 SMs, 79.1 GiB)"
 std::string device_description();
 // The build's agreement policy: "verification (--fmad=false, 0 ULP)" or "fast (FMA allowed)".

@@ -224,26 +224,8 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
         o << "  arrangement: " << cells::plan_arrangement(s, u, cells::placed_half_extents(ref), N).describe() << "\n";
     }
   }
-  row("GPU memory estimate [GB]", gpu_memory_estimate(s, u) * 1e-9,
-      "--backend gpu: B/node and B/membrane node measured on an H100 (docs/gpu.md)");
   for (const auto& w : u.warnings) o << "  warning: " << w << "\n";
   return o.str();
-}
-
-double gpu_memory_estimate(const scene::Scene& s, const LatticeUnits& u) {
-  // cudaMemGetInfo on an H100 (docs/gpu.md, "Memory"): 304.6 B per lattice node for the fluid;
-  // with cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 455.5 B per
-  // membrane node with the tiled spreading (the sorted gather adds 1,951 B).
-  const bool contrast = s.has_cells() && s.lambda != 1.0;
-  const double per_node = 304.6 + (s.has_cells() ? 48.0 : 0.0) + (contrast ? 8.0 : 0.0);
-  double markers = 0;
-  if (s.has_cells()) {
-    const membrane::TriMesh ref = cells::reference_shape(s);
-    const int N = cells::requested_cells(s, u, cells::counting_volume(s, ref));
-    markers = static_cast<double>(N) * ref.num_nodes();
-  }
-  const double per_marker = s.spreading == "gather" ? 455.5 + 1951.0 : 455.5;
-  return per_node * static_cast<double>(u.grid.nodes()) + per_marker * markers;
 }
 
 }  // namespace rbc

@@ -48,9 +48,6 @@ LatticeUnits derive_units(const scene::Scene& s);
 
 // Human-readable table for `rbcrheo info` and the run header.
 std::string describe_units(const scene::Scene& s, const LatticeUnits& u);
-// Device memory of `--backend gpu` [bytes], from the bytes per lattice and membrane node
-// measured on an H100 (docs/gpu.md, "Memory"); `rbcrheo info` prints it.
-double gpu_memory_estimate(const scene::Scene& s, const LatticeUnits& u);
 
 inline constexpr double kMaxWallMach = 0.2;   // BGK compressibility error grows as Ma^2; refuse above
 inline constexpr double kWarnWallMach = 0.1;

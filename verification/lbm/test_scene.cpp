@@ -223,21 +223,3 @@ TEST(Units, MembraneStabilityNumberAndWarning) {
   EXPECT_TRUE(warned(b));   // Sigma = 69.3: the measured unstable case
   EXPECT_FALSE(warned(c));
 }
-
-// `rbcrheo info` prints the GPU memory estimate (units.cpp, from docs/gpu.md's measured bytes):
-// cell-free, 304.6 B per lattice node; the paper's phi = 0.41 scene (877 thin RBCs at a0 = 16), the
-// 4.80 GB that cudaMemGetInfo measured for it on an H100 (docs/gpu.md, "Memory"), to 3 digits.
-TEST(Units, DescribePrintsTheGpuMemoryEstimate) {
-  auto estimate = [](const std::string& toml) {
-    const auto s = scene::load_scene_text(toml, "t");
-    const std::string d = describe_units(s, derive_units(s));
-    const auto at = d.find("GPU memory estimate [GB]");
-    return at == std::string::npos ? -1.0 : std::strtod(d.c_str() + at + 24, nullptr);
-  };
-  const double free = estimate("[domain]\na0_nodes = 4\nH = 4.0\nLx = 4.0\nLz = 4.0\n");
-  EXPECT_NEAR(free, 304.6 * 16 * 16 * 16 * 1e-9, 5e-6 * free);  // the row prints 6 significant digits
-  const double dense = estimate(
-      "[domain]\na0_nodes = 16\nH = 10.0\nLx = 16.0\nLz = 16.0\n[cells]\nphi = 0.41\nmesh_level = 4\nlambda = 5.0\n"
-      "shape = \"rbc_thin\"\n");
-  EXPECT_NEAR(dense, 4.80, 0.005);
-}

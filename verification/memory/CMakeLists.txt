@@ -1,0 +1,8 @@
+# The memory model and check of docs/memory.md: the bytes per node against the arrays the code
+# allocates, the readers of /proc and the cgroup files on fixtures, the check's verdicts; through
+# the command line, a scene too large refused before anything is allocated (exit 2, nothing
+# written), the 10% warning, an allocation that fails anyway (exit 1, no file left), and the
+# estimate within 5% of the peak resident memory of three short runs. All quick (seconds).
+rbc_add_test(test_memory SOURCES test_memory_model.cpp test_available_memory.cpp test_memory_cli.cpp)
+target_compile_definitions(test_memory PRIVATE RBCRHEO_EXE="$<TARGET_FILE:rbcrheo>")
+add_dependencies(test_memory rbcrheo)
