@@ -5,8 +5,8 @@
 if(NOT RBC_HAVE_CUDA)
   return()
 endif()
-file(GLOB RBC_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_*.cpp)
-add_executable(test_gpu ${RBC_GPU_TESTS})
+add_executable(test_gpu test_gpu_coupled.cpp test_gpu_ibm.cpp test_gpu_indicator.cpp test_gpu_lbm.cpp
+  test_gpu_membrane.cpp test_gpu_memory.cpp test_gpu_observables.cpp test_gpu_vtk.cpp)
 target_link_libraries(test_gpu PRIVATE rbc_gpu rbc_reference GTest::gtest GTest::gtest_main)
 target_include_directories(test_gpu PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_gpu PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
