@@ -35,6 +35,8 @@ void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::St
     j.field("cells", N).field("nodes_per_cell", ref.num_nodes());
     j.field("volume_fraction", N * V * u.a0 * u.a0 * u.a0 / static_cast<double>(u.grid.nodes()));
     j.field("membrane_stability_number", u.membrane_stability_number);
+    j.field("coupling_number", u.coupling_number);
+    if (!s.oscillatory()) j.field("predicted_D_swing_percent", predicted_steady_swing_percent(u.mesh_spacing));
   } else {
     j.field("cells", 0);
   }

@@ -61,6 +61,7 @@ LatticeUnits derive_units(const scene::Scene& s) {
     u.area_stiffness_per_step = K / u.nu0;
     u.mesh_spacing = u.a0 * membrane::mesh_quality(cells::reference_shape(s)).edge_mean;
     u.membrane_stability_number = u.area_stiffness_per_step / u.mesh_spacing;
+    u.coupling_number = u.membrane_stability_number * u.nu0;
   }
 
   std::ostringstream o;
@@ -103,6 +104,14 @@ LatticeUnits derive_units(const scene::Scene& s) {
     w << ", cells.mesh_level = " << s.mesh_level << ") is above " << kStableMembraneNumber
       << ", the largest measured stable; runs diverged from " << kUnstableMembraneNumber
       << " (docs/stability.md): raise cells.Ca0 or domain.a0_nodes, lower fluid.Re, or coarsen the mesh";
+    u.warnings.push_back(w.str());
+  }
+  if (s.has_cells() && u.coupling_number > kStableCouplingNumber) {
+    std::ostringstream w;
+    w << "coupling number K dt^2/(rho h dx^2) = Sigma nu0 = " << u.coupling_number << " (fluid.tau0 = " << s.tau0
+      << ") is above " << kStableCouplingNumber << ", the largest measured stable; runs stopped from "
+      << kUnstableCouplingNumber
+      << " (docs/stability.md, \"Stability at tau0 > 1\"): lower fluid.tau0, raise cells.Ca0 or coarsen the mesh";
     u.warnings.push_back(w.str());
   }
   if (u.sample_every < 1.0) {
@@ -209,6 +218,12 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
     std::snprintf(note, sizeof note, "K dt/(mu0 h); %s %.1f, the largest measured stable",
                   u.membrane_stability_number <= kStableMembraneNumber ? "ok, <=" : "ABOVE", kStableMembraneNumber);
     row("membrane stability number", u.membrane_stability_number, note);
+    std::snprintf(note, sizeof note, "Sigma nu0 = K dt^2/(rho h dx^2); %s %.1f, the largest measured stable",
+                  u.coupling_number <= kStableCouplingNumber ? "ok, <=" : "ABOVE", kStableCouplingNumber);
+    row("coupling number", u.coupling_number, note);
+    if (!s.oscillatory())
+      row("predicted D swing [%]", predicted_steady_swing_percent(u.mesh_spacing),
+          "steady shear, from h [dx]: measured on a capsule (docs/stability.md); h >= 1.2 dx keeps it near 1%");
     if (s.count > 1 || s.phi > 0) {
       const membrane::TriMesh ref = cells::reference_shape(s);
       const double V = cells::reference_volume(ref);
@@ -226,6 +241,14 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
   }
   for (const auto& w : u.warnings) o << "  warning: " << w << "\n";
   return o.str();
+}
+
+double predicted_steady_swing_percent(double h) {
+  static constexpr double kH[] = {0.453, 0.604, 0.904, 1.206}, kSwing[] = {9.78, 9.33, 7.10, 1.48};
+  if (h <= kH[0]) return kSwing[0];
+  for (int k = 1; k < 4; ++k)
+    if (h <= kH[k]) return kSwing[k - 1] + (kSwing[k] - kSwing[k - 1]) * (h - kH[k - 1]) / (kH[k] - kH[k - 1]);
+  return kSwing[3];
 }
 
 }  // namespace rbc

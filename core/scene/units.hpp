@@ -39,6 +39,7 @@ struct LatticeUnits {
   double area_stiffness_per_step;  // S_K = K dt / (mu0 dx), K = Gs (1 + 2C) (Skalak) or 3 Gs (NH)
   double mesh_spacing;             // h: mean edge length of the membrane mesh [dx]
   double membrane_stability_number;  // Sigma = K dt / (mu0 h) = S_K dx / h
+  double coupling_number = 0;        // Sigma nu0 = K dt^2 / (rho0 h dx^2): decides at every tau0
   std::vector<std::string> warnings;
 };
 
@@ -57,5 +58,16 @@ inline constexpr double kMinTau = 0.505;      // BGK near tau = 1/2 is marginall
 // first the run header warns; nothing is refused, since the limit is empirical.
 inline constexpr double kStableMembraneNumber = 46.3;
 inline constexpr double kUnstableMembraneNumber = 69.3;
+// Sigma alone was measured by lowering tau0 only; at tau0 = 2 runs with Sigma 21.8 and 43.5
+// stopped. Sigma nu0 separates every measured case (docs/stability.md, "Stability at tau0 > 1"):
+// stable up to 7.7, stopped from 10.9. Above the first the run header warns.
+inline constexpr double kStableCouplingNumber = 7.7;
+inline constexpr double kUnstableCouplingNumber = 10.9;
+
+// The swing of Taylor's D in steady shear that a membrane mesh of spacing h [dx] gives with the
+// paper's cosine kernel, interpolated in h from the measured capsule (C = 10, Ca0 = 0.01, a0 = 6
+// and 8; docs/stability.md, "Why a stable capsule's D swings"): 9.78% at h = 0.453, 9.33% at 0.604,
+// 7.10% at 0.904, 1.48% at 1.206 dx; outside that range the nearest measured value. Percent.
+double predicted_steady_swing_percent(double mesh_spacing_dx);
 
 }  // namespace rbc

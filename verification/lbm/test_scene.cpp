@@ -223,3 +223,34 @@ TEST(Units, MembraneStabilityNumberAndWarning) {
   EXPECT_TRUE(warned(b));   // Sigma = 69.3: the measured unstable case
   EXPECT_FALSE(warned(c));
 }
+
+// Sigma nu0 = K dt^2/(rho h dx^2) decides where Sigma alone does not: the capsule of
+// docs/stability.md ("Why a stable capsule's D swings": C = 10, Ca0 = 0.01, level 4, a0 = 8)
+// ran at tau0 = 1 (Sigma 14.5, Sigma nu0 2.4) and stopped at tau0 = 2 (Sigma 43.5, below
+// Sigma's stable 46.3, but Sigma nu0 21.8, above 10.9). The header warns for the second only, and
+// info predicts the steady swing from h: 9.3% at the level-4 mesh (0.60 dx), 1.5% at level 3.
+TEST(Units, CouplingNumberWarnsWhereSigmaDoesNot) {
+  auto units = [](double tau0, int level) {
+    return derive_units(scene::load_scene_text(
+        "[domain]\na0_nodes = 8\n[fluid]\nRe = 0.2\ntau0 = " + std::to_string(tau0) +
+            "\n[shear]\nmode = \"steady\"\nt_end = 1.0\n[cells]\ncount = 1\nshape = \"sphere\"\nmesh_level = " +
+            std::to_string(level) + "\nkb = 0.0\nlambda = 1.0\nC = 10.0\nlaw = \"skalak\"\nCa0 = 0.01\n",
+        "t"));
+  };
+  auto warned = [](const LatticeUnits& u) {
+    for (const auto& w : u.warnings)
+      if (w.find("coupling number") != std::string::npos) return true;
+    return false;
+  };
+  const LatticeUnits one = units(1.0, 4), two = units(2.0, 4), three = units(1.0, 3);
+  EXPECT_NEAR(one.membrane_stability_number, 14.5, 0.05);  // the values docs/stability.md reports
+  EXPECT_NEAR(two.membrane_stability_number, 43.5, 0.1);
+  EXPECT_DOUBLE_EQ(two.coupling_number, two.membrane_stability_number * two.nu0);
+  EXPECT_LT(two.membrane_stability_number, kStableMembraneNumber);
+  EXPECT_GT(two.coupling_number, kUnstableCouplingNumber);
+  EXPECT_FALSE(warned(one));
+  EXPECT_TRUE(warned(two));
+  EXPECT_NEAR(predicted_steady_swing_percent(one.mesh_spacing), 9.33, 0.01);  // measured h, measured swing
+  EXPECT_NEAR(predicted_steady_swing_percent(three.mesh_spacing), 1.48, 0.01);
+  EXPECT_DOUBLE_EQ(predicted_steady_swing_percent(0.1), 9.78);  // outside the measured range: nearest
+}
