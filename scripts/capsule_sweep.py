@@ -140,6 +140,16 @@ def case_list_arguments(doc, default_runs):
     return ap
 
 
+
+def write_rows(path, fields, cases, results):
+    """The results as a CSV, one row per case that has one, in the case list's order."""
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields)
+        w.writeheader()
+        for tag, _ in cases:
+            if tag in results:
+                w.writerow(results[tag])
+
 def main():
     ap = case_list_arguments(__doc__, "runs/sweep")
     ap.add_argument("--backend", default="cpu", choices=["cpu", "reference", "gpu"])
@@ -157,12 +167,7 @@ def main():
                       f"mu_sp/phi {r['mu_sp_over_phi']} in {r['wall_seconds']} s", flush=True)
             except Exception as e:  # keep the other cases going, report at the end
                 print(f"FAILED {e}", file=sys.stderr, flush=True)
-    with open(a.out, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=FIELDS)
-        w.writeheader()
-        for tag, _ in cases:
-            if tag in results:
-                w.writerow(results[tag])
+    write_rows(a.out, FIELDS, cases, results)
     missing = [t for t, _ in cases if t not in results]
     if missing:
         sys.exit(f"{len(missing)} case(s) failed: {' '.join(missing)}")

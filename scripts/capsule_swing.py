@@ -48,7 +48,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsule_sweep import ROOT, case_command, parse_cases  # noqa: E402
+from capsule_sweep import ROOT, case_command, parse_cases, write_rows  # noqa: E402
 
 FIELDS = ["variant", "key", "value", "sigma", "h_dx", "status", "D_mean", "D_swing_pct", "D_std_pct",
           "D_swing_half_pct", "period_strain", "period_zc_strain", "mu_sp_mean", "mu_sp_swing_pct", "theta_over_pi",
@@ -292,12 +292,7 @@ def main():
         print(f"{tag}: {r['status']} D {r.get('D_mean')} ±{r.get('D_swing_pct')}% (std {r.get('D_std_pct')}%) "
               f"period {r.get('period_strain')} mu_sp {r.get('mu_sp_mean')} ±{r.get('mu_sp_swing_pct')}%  "
               f"Sigma {r['sigma']}  {r.get('wall_s')} s", flush=True)
-    with open(a.out, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=FIELDS)
-        w.writeheader()
-        for tag, _ in cases:
-            if tag in results:
-                w.writerow(results[tag])
+    write_rows(a.out, FIELDS, cases, results)
     print(f"wrote {a.out} ({len(results)} of {len(cases)} cases)")
     if a.figure and cases[0][0] in results:
         figure(a.figure, cases, results, a.runs, a.t_from, a.plot)
