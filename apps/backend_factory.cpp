@@ -77,7 +77,7 @@ std::unique_ptr<run::CellStages> make_cell_stages(const std::string& backend, co
 #endif
   auto cells = std::make_unique<reference::CellSystem>(s, u);
 #ifdef RBC_HAVE_FAST_CPU
-  if (backend == "cpu") cells->use_spreading(std::make_unique<cpu::GatherSpreader>(u.grid, cells->wall_rule()));
+  if (backend == "cpu") cells->use_spreading(std::make_unique<cpu::GatherSpreader>(u.grid, cells->wall_rule(), cells->delta_kernel()));
 #endif
   return cells;
 }

@@ -13,7 +13,8 @@
 
 namespace rbc::cpu {
 
-GatherSpreader::GatherSpreader(const Grid& g, ibm::WallSpreading rule) : g_(g), rule_(rule) {}
+GatherSpreader::GatherSpreader(const Grid& g, ibm::WallSpreading rule, ibm::DeltaKernel kernel)
+    : g_(g), rule_(rule), kernel_(kernel) {}
 
 // The fixed-point scale (core/ibm/fixed_point_force.hpp): Fmax over the markers' components and
 // the most markers in one bin (core/ibm/marker_bins.hpp; bin_[m] from step 1). Maxima and
@@ -53,7 +54,7 @@ void GatherSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>&
   bin_.resize(M);
 #pragma omp parallel for schedule(static)
   for (long m = 0; m < M; ++m) {
-    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_);
+    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_, kernel_);
     bin_[m] = ibm::stencil_bin(st, g_);
     const ibm::StencilRows rw = ibm::stencil_rows(st, g_);  // = stencil_node, entry by entry
     std::size_t slot = static_cast<std::size_t>(K) * m;

@@ -29,8 +29,10 @@ namespace rbc::cpu {
 
 class GatherSpreader final : public reference::Spreading {
  public:
-  explicit GatherSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
+  explicit GatherSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint,
+                          ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4);
   ibm::WallSpreading wall_rule() const override { return rule_; }
+  ibm::DeltaKernel delta_kernel() const override { return kernel_; }
 
   // field: 3 * g.nodes() doubles, SoA (field[a * nodes + n]). F.size() must equal X.size().
   // Throws as check_markers_in_channel (ibm_interpolation.hpp).
@@ -52,6 +54,7 @@ class GatherSpreader final : public reference::Spreading {
   ibm::FixedScale scale_of(const std::vector<Vec3>& F);
   Grid g_;
   ibm::WallSpreading rule_;
+  ibm::DeltaKernel kernel_;
   ibm::FixedScale scale_;
   std::vector<int> bin_markers_;     // per marker bin: markers in it (zero between calls)
   std::vector<std::size_t> bin_;     // per marker: its bin

@@ -53,9 +53,10 @@ __global__ void max_displacement_kernel(const Vec3* __restrict__ X, const Vec3* 
 // Each marker's direct force on the walls (core/ibm/wall_force.hpp); summed on the host in
 // ascending marker order, as the reference sums.
 __global__ void marker_wall_forces(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, int ny,
-                                   ibm::WallSpreading rule, ibm::MarkerWallForce* __restrict__ out) {
+                                   ibm::WallSpreading rule, ibm::DeltaKernel kernel,
+                                   ibm::MarkerWallForce* __restrict__ out) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
-  if (m < M) out[m] = ibm::marker_wall_force(X[m], F[m], ny, rule);
+  if (m < M) out[m] = ibm::marker_wall_force(X[m], F[m], ny, rule, kernel);
 }
 
 // Smallest index of a marker outside the channel (ibm::marker_in_channel); *first starts above M.
@@ -83,6 +84,7 @@ struct DeviceCellSystem::Impl {
   int nc, M;
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
   ibm::WallSpreading rule;
+  ibm::DeltaKernel kernel;
   DeviceBuffer<ibm::MarkerWallForce> wall;  // per marker, of the last spread (adjoint rule)
   DeviceBuffer<unsigned long long> moved;  // max_displacement
   DeviceBuffer<int> first_outside;
@@ -98,9 +100,10 @@ struct DeviceCellSystem::Impl {
   Impl(const run::CellSettings& k, cells::CellSetup c)
       : g(k.grid), membrane(c.reference, c.parameters), ibm(k.grid), indicator(k.grid, c.reference.mesh),
         observables(c.reference), nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)),
-        M(static_cast<int>(c.X.size())), rule(k.wall_rule) {
+        M(static_cast<int>(c.X.size())), rule(k.wall_rule), kernel(k.delta_kernel) {
     ibm::check_markers_in_channel(g, c.X);
     ibm.set_wall_spreading(rule);
+    ibm.set_delta_kernel(kernel);
     wall.resize(M);
     X.upload(c.X);
     X_ind.upload(c.X);
@@ -131,6 +134,7 @@ struct DeviceCellSystem::Impl {
   std::unique_ptr<GpuTiledSpreader> make_tiled() const {
     auto t = std::make_unique<GpuTiledSpreader>(g);
     t->set_wall_spreading(rule);
+    t->set_delta_kernel(kernel);
     t->set_shared_accumulator(accumulator);
     t->set_scatter_mapping(mapping);
     t->set_tile_edge(tile_edge);
@@ -181,7 +185,7 @@ void DeviceCellSystem::spread(FluidSolver& fluid) {
   else
     d.ibm.spread(d.X.data(), d.F.data(), d.M, field, clear);
   if (d.rule == ibm::WallSpreading::adjoint && d.M > 0) {
-    marker_wall_forces<<<blocks(d.M), kBlock>>>(d.X.data(), d.F.data(), d.M, d.g.ny, d.rule, d.wall.data());
+    marker_wall_forces<<<blocks(d.M), kBlock>>>(d.X.data(), d.F.data(), d.M, d.g.ny, d.rule, d.kernel, d.wall.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
   d.clock.end(kSpreading);

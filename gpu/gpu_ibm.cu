@@ -61,6 +61,7 @@ struct GpuImmersedBoundary::Impl {
   unsigned record_blocks = 0;  // launch bound of the clear kernel for that record
   int record_M = 0;            // atomic record: markers in prev_X
   ibm::WallSpreading rule = ibm::WallSpreading::adjoint;  // the ghost rows' sign (core/ibm/marker_stencil.hpp)
+  ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4;    // the weights (core/ibm/delta_kernel.hpp)
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
@@ -85,7 +86,7 @@ struct GpuImmersedBoundary::Impl {
       k::zero_nodes<<<record_blocks, k::kRunBlock>>>(node.data(), T.data(), N, d_field);
       RBC_CUDA_CHECK_LAUNCH();
     } else if (record == Record::atomic && record_M > 0) {
-      k::for_each_slot<<<blocks(record_M, k::kSlotMarkers), k::kSlotBlock>>>(prev_X.data(), record_M, g, rule,
+      k::for_each_slot<<<blocks(record_M, k::kSlotMarkers), k::kSlotBlock>>>(prev_X.data(), record_M, g, rule, kernel,
                                                                              k::ZeroStencilNode{d_field, N});
       RBC_CUDA_CHECK_LAUNCH();
     }
@@ -107,14 +108,15 @@ GpuImmersedBoundary& GpuImmersedBoundary::operator=(GpuImmersedBoundary&&) noexc
 
 void GpuImmersedBoundary::interpolate(const Vec3* d_u, WallSpeeds walls, const Vec3* d_X, int M, Vec3* d_v) {
   if (M <= 0) return;
-  k::interpolate<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(d_u, g_, walls.top, walls.bottom, d_X, M, d_v);
+  k::interpolate<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(d_u, g_, walls.top, walls.bottom, d_->kernel, d_X,
+                                                                  M, d_v);
   RBC_CUDA_CHECK_LAUNCH();
 }
 
 void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
                                   Vec3* d_X, int M) {
   if (M <= 0) return;
-  const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom};
+  const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom, d_->kernel};
   k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
 }
@@ -148,7 +150,7 @@ void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double
   // 1. the fixed-point scale; contributions, slot order
   s.clock.begin(1);
   s.scale.compute(d_X, d_F, Mi);
-  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_, s.rule,
+  k::for_each_slot<<<blocks(Mi, k::kSlotMarkers), k::kSlotBlock>>>(d_X, Mi, g_, s.rule, s.kernel,
                                                                    k::WriteContribution{s.key.data(), s.D.data()});
   RBC_CUDA_CHECK_LAUNCH();
 
@@ -202,13 +204,14 @@ void GpuImmersedBoundary::spread_atomic(const Vec3* d_X, const Vec3* d_F, int M,
   }
   s.scale.compute(d_X, d_F, Mi);
   const unsigned nb = blocks(Mi, k::kSlotMarkers);
-  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, k::AtomicSpread{d_F, s.acc.data(), N, s.scale.device()});
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, s.kernel, k::AtomicSpread{d_F, s.acc.data(), N, s.scale.device()});
   RBC_CUDA_CHECK_LAUNCH();
-  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, k::FixedToField{s.acc.data(), d_field, N, s.scale.device()});
+  k::for_each_slot<<<nb, k::kSlotBlock>>>(d_X, Mi, g_, s.rule, s.kernel, k::FixedToField{s.acc.data(), d_field, N, s.scale.device()});
   RBC_CUDA_CHECK_LAUNCH();
 }
 
 void GpuImmersedBoundary::set_wall_spreading(ibm::WallSpreading rule) { d_->rule = rule; }
+void GpuImmersedBoundary::set_delta_kernel(ibm::DeltaKernel kernel) { d_->kernel = kernel; }
 
 void GpuImmersedBoundary::set_phase_timing(bool on) {
   d_->clock.clear();

@@ -44,6 +44,8 @@ class GpuImmersedBoundary {
   const Grid& grid() const { return g_; }
   // How spreading treats stencil rows beyond a wall (default adjoint; core/ibm/marker_stencil.hpp).
   void set_wall_spreading(ibm::WallSpreading rule);
+  // The delta kernel of interpolation and spreading (default cosine4; core/ibm/delta_kernel.hpp).
+  void set_delta_kernel(ibm::DeltaKernel kernel);
 
   // ---- device-pointer API -----------------------------------------------------------------
   // d_u: packed velocity u[n] (DeviceFluid::device_velocity). d_v[m] = interpolated velocity at

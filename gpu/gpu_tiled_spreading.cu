@@ -37,13 +37,14 @@ extern __shared__ __align__(16) unsigned char tile_smem[];
 // rank + 1 is a count its bin reached, and |F_m|_inf (gpu/fixed_scale_maxima.cuh).
 template <int E>
 __global__ void __launch_bounds__(256)
-    stencils(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, Grid g, WallSpreading rule, TileGrid t,
+    stencils(const Vec3* __restrict__ X, const Vec3* __restrict__ F, int M, Grid g, WallSpreading rule,
+             DeltaKernel kernel, TileGrid t,
              TileStencil* __restrict__ st, unsigned* __restrict__ bin, int* __restrict__ rank, int* __restrict__ count,
              unsigned char* __restrict__ active, unsigned long long* __restrict__ most) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   unsigned long long c = 0, a = 0;
   if (m < M) {
-    const MarkerStencil ms = spreading_stencil(X[m], g.ny, rule);  // the wall rule's ghost sign
+    const MarkerStencil ms = spreading_stencil(X[m], g.ny, rule, kernel);  // the wall rule's ghost sign
     const TileStencil o = tile_stencil(ms, g);
     st[m] = o;
     const unsigned b = static_cast<unsigned>(stencil_bin(ms, g));
@@ -345,6 +346,7 @@ struct GpuTiledSpreader::Impl {
   bool clear_all = true;  // no previous call: zero the whole field
   SharedAccumulator accumulator = SharedAccumulator::split32;
   WallSpreading rule = WallSpreading::adjoint;
+  DeltaKernel kernel = DeltaKernel::cosine4;
   TileScatterMapping mapping = TileScatterMapping::candidates;  // set_scatter_mapping
   DeviceBuffer<Vec3> h_X, h_F;
   DeviceBuffer<double> h_field;
@@ -396,7 +398,7 @@ void GpuTiledSpreader::Impl::spread(const Vec3* d_X, const Vec3* d_F, int M, dou
   }
   s.clock.begin(0);
   if (M > 0) {
-    stencils<E><<<blocks(M, 256), 256>>>(d_X, d_F, M, g, s.rule, s.t, s.st.data(), s.bin.data(), s.rank.data(),
+    stencils<E><<<blocks(M, 256), 256>>>(d_X, d_F, M, g, s.rule, s.kernel, s.t, s.st.data(), s.bin.data(), s.rank.data(),
                                        s.count.data(), s.active.data(), s.scale.maxima());
     RBC_CUDA_CHECK_LAUNCH();
   }
@@ -440,6 +442,7 @@ std::vector<GpuTiledSpreader::Phase> GpuTiledSpreader::phase_times() const {
 
 void GpuTiledSpreader::set_shared_accumulator(SharedAccumulator a) { d_->accumulator = a; }
 void GpuTiledSpreader::set_wall_spreading(WallSpreading rule) { d_->rule = rule; }
+void GpuTiledSpreader::set_delta_kernel(DeltaKernel kernel) { d_->kernel = kernel; }
 void GpuTiledSpreader::set_scatter_mapping(TileScatterMapping m) { d_->mapping = m; }
 
 void GpuTiledSpreader::check_tile_edge(int edge) {

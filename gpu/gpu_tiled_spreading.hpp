@@ -59,6 +59,8 @@ class GpuTiledSpreader {
 
   // How spreading treats stencil rows beyond a wall (default adjoint; core/ibm/marker_stencil.hpp).
   void set_wall_spreading(ibm::WallSpreading rule);
+  // The delta kernel's weights (default cosine4; core/ibm/delta_kernel.hpp).
+  void set_delta_kernel(ibm::DeltaKernel kernel);
   void set_shared_accumulator(SharedAccumulator a);
   // How a tile's work is laid over its threads (a benchmark switch; the same bits).
   void set_scatter_mapping(TileScatterMapping m);

@@ -30,10 +30,11 @@ constexpr int kRunBlock = 128;     // one thread per touched node (or per record
 // v(X_m) = sum_k D u over the 64 stencil entries in order k (eq. delta_f, ghost rule):
 // the reference's loop body, reference/ibm_interpolation.cpp.
 __global__ void __launch_bounds__(kMarkerBlock)
-interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bottom, const Vec3* __restrict__ X, int M, Vec3* __restrict__ v) {
+interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bottom, ibm::DeltaKernel kernel,
+            const Vec3* __restrict__ X, int M, Vec3* __restrict__ v) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
-  v[m] = ibm::interpolate_velocity(u, g, wall_top, wall_bottom, X[m]);
+  v[m] = ibm::interpolate_velocity(u, g, wall_top, wall_bottom, X[m], kernel);
 }
 
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
@@ -54,14 +55,15 @@ advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double
 // consecutive slots (coalesced).
 template <class Op>
 __global__ void __launch_bounds__(kSlotBlock) for_each_slot(const Vec3* __restrict__ X, int M, Grid g,
-                                                            ibm::WallSpreading rule, Op op) {
+                                                            ibm::WallSpreading rule, ibm::DeltaKernel kernel,
+                                                            Op op) {
   static_assert(sizeof(ibm::MarkerStencil) % sizeof(double) == 0 && alignof(ibm::MarkerStencil) <= alignof(double),
                 "MarkerStencil must fit shared storage of doubles");
   __shared__ double raw[kSlotMarkers * sizeof(ibm::MarkerStencil) / sizeof(double)];
   ibm::MarkerStencil* st = reinterpret_cast<ibm::MarkerStencil*>(raw);
   const int first = blockIdx.x * kSlotMarkers;
   if (threadIdx.x < kSlotMarkers && first + static_cast<int>(threadIdx.x) < M)
-    st[threadIdx.x] = ibm::spreading_stencil(X[first + threadIdx.x], g.ny, rule);
+    st[threadIdx.x] = ibm::spreading_stencil(X[first + threadIdx.x], g.ny, rule, kernel);
   __syncthreads();
   const int local = threadIdx.x / ibm::kStencilNodes, k = threadIdx.x % ibm::kStencilNodes;
   const int m = first + local;

@@ -14,7 +14,7 @@ CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u) : CellSyste
 
 CellSystem::CellSystem(const scene::Scene& s, const LatticeUnits& u, cells::CellSetup setup)
     : run::CellStepper(run::cell_settings(s, u)), g_(u.grid), mech_(std::move(setup.reference), setup.parameters),
-      spreader_(std::make_unique<ForceSpreader>(u.grid, settings().wall_rule)), indicator_(u.grid),
+      spreader_(std::make_unique<ForceSpreader>(u.grid, settings().wall_rule, settings().delta_kernel)), indicator_(u.grid),
       X_(std::move(setup.X)) {
   check_markers_in_channel(g_, X_);
   X_at_indicator_ = X_;
@@ -33,13 +33,13 @@ void CellSystem::membrane_forces(double x_scale, double F_scale) {
 void CellSystem::spread(FluidSolver& fluid) {
   if (field_.size() != 3 * g_.nodes()) field_.assign(3 * g_.nodes(), 0.0);
   spreader_->spread(X_, F_, field_, Spreading::Clear::touched);
-  wall_force_ = ibm::direct_wall_force(X_, F_, g_.ny, spreader_->wall_rule());
+  wall_force_ = ibm::direct_wall_force(X_, F_, g_.ny, spreader_->wall_rule(), spreader_->delta_kernel());
   fluid.set_force_field(field_);
 }
 
 void CellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) {
   fluid.macroscopic(rho_, u_);
-  advance_markers(u_, g_, walls, integrator, 1.0, X_);
+  advance_markers(u_, g_, walls, integrator, 1.0, X_, settings().delta_kernel);
 }
 
 void CellSystem::project_volumes(double x_scale, double X_scale) {
@@ -73,13 +73,13 @@ void CellSystem::rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from) {
 
 run::CellObservables CellSystem::summarize(FluidSolver&, const WallSpeeds& walls, const cells::ObservableScales& k) {
   std::vector<Vec3> v;
-  interpolate_velocities(u_, g_, walls, X_, v);  // u_ of the last move_nodes: the current time
+  interpolate_velocities(u_, g_, walls, X_, v, settings().delta_kernel);  // u_ of the last move_nodes: now
   return summarize_cells(mech_.reference(), X_, F_, v, mech_.T1(), mech_.T_iso(), k);
 }
 
 membrane::MembraneSnapshot CellSystem::snapshot(FluidSolver&, const WallSpeeds& walls, double a0) {
   std::vector<Vec3> v;
-  interpolate_velocities(u_, g_, walls, X_, v);  // as summarize
+  interpolate_velocities(u_, g_, walls, X_, v, settings().delta_kernel);  // as summarize
   return membrane::make_membrane_snapshot(mech_.reference(), mech_.parameters(), a0, X_, std::move(v));
 }
 

@@ -36,6 +36,7 @@ class CellSystem final : public run::CellStepper {
   // cpu/gather_spreading.hpp); its first call clears the whole field.
   void use_spreading(std::unique_ptr<Spreading> s) { spreader_ = std::move(s); }
   ibm::WallSpreading wall_rule() const { return spreader_->wall_rule(); }
+  ibm::DeltaKernel delta_kernel() const { return spreader_->delta_kernel(); }
   const membrane::MembraneReference& reference_mesh() const { return mech_.reference(); }
   int num_cells() const { return static_cast<int>(X_.size() / mech_.num_nodes()); }
 

@@ -5,6 +5,7 @@
 // periodic wrap happens only inside the stencil), so a membrane is never torn by the seam.
 #include <vector>
 
+#include "core/ibm/delta_kernel.hpp"
 #include "core/ibm/node_update.hpp"
 #include "core/lbm/fluid_solver.hpp"
 #include "core/vec3.hpp"
@@ -16,6 +17,7 @@ using ibm::NodeIntegrator;
 // X <- X + dt v (Euler) or the RK4 update, v interpolated from u (SoA, 3 * g.nodes()) with
 // the wall ghost rule at `walls`. Throws as check_markers_in_channel (ibm_interpolation.hpp).
 void advance_markers(const std::vector<double>& u, const Grid& g, const WallSpeeds& walls,
-                     NodeIntegrator integrator, double dt, std::vector<Vec3>& X);
+                     NodeIntegrator integrator, double dt, std::vector<Vec3>& X,
+                     ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4);
 
 }  // namespace rbc::reference

@@ -10,7 +10,8 @@
 
 namespace rbc::reference {
 
-ForceSpreader::ForceSpreader(const Grid& g, ibm::WallSpreading rule) : g_(g), rule_(rule) {}
+ForceSpreader::ForceSpreader(const Grid& g, ibm::WallSpreading rule, ibm::DeltaKernel kernel)
+    : g_(g), rule_(rule), kernel_(kernel) {}
 
 void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field, Clear clear) {
   if (F.size() != X.size()) throw std::invalid_argument("spread: F.size() != X.size()");
@@ -28,7 +29,8 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
     for (std::size_t n : touched_) field[n] = field[N + n] = field[2 * N + n] = 0.0;
 
   // 1. The fixed-point scale: max |F| over the components (non-finite: every touched node NaN)
-  //    and the most markers whose stencils start in one bin (counts: order-free).
+  //    and the most markers whose stencils start in one bin (counts: order-free; a stencil's
+  //    first node does not depend on the kernel).
   if (in_bin_.size() != ibm::bin_count(g_)) in_bin_.assign(ibm::bin_count(g_), 0);
   int most = 0;
   for (const Vec3& x : X) most = std::max(most, ++in_bin_[ibm::stencil_bin(ibm::marker_stencil(x), g_)]);
@@ -38,7 +40,7 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
   // 2. Scatter: each marker adds D F_m, rounded to a multiple of 2^-e, to its 64 nodes.
   touched_.clear();
   for (std::size_t m = 0; m < X.size(); ++m) {
-    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_);
+    const ibm::MarkerStencil st = ibm::spreading_stencil(X[m], g_.ny, rule_, kernel_);
     for (int k = 0; k < ibm::kStencilNodes; ++k) {
       const ibm::StencilNode e = ibm::stencil_node(st, g_, k);
       ibm::add_fixed(sum_[e.node], ibm::quantized_contribution(e.D, F[m], scale_));
@@ -67,9 +69,9 @@ void ForceSpreader::spread(const std::vector<Vec3>& X, const std::vector<Vec3>& 
 }
 
 void spread_forces(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                   std::vector<double>& field, ibm::WallSpreading rule) {
+                   std::vector<double>& field, ibm::WallSpreading rule, ibm::DeltaKernel kernel) {
   field.assign(3 * g.nodes(), 0.0);
-  ForceSpreader(g, rule).spread(X, F, field, ForceSpreader::Clear::all);
+  ForceSpreader(g, rule, kernel).spread(X, F, field, ForceSpreader::Clear::all);
 }
 
 }  // namespace rbc::reference

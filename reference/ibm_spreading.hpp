@@ -32,12 +32,15 @@ class Spreading {
   virtual void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field,
                       Clear clear) = 0;
   virtual ibm::WallSpreading wall_rule() const = 0;
+  virtual ibm::DeltaKernel delta_kernel() const = 0;
 };
 
 class ForceSpreader final : public Spreading {
  public:
-  explicit ForceSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
+  explicit ForceSpreader(const Grid& g, ibm::WallSpreading rule = ibm::WallSpreading::adjoint,
+                         ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4);
   ibm::WallSpreading wall_rule() const override { return rule_; }
+  ibm::DeltaKernel delta_kernel() const override { return kernel_; }
 
   void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, double* field, Clear clear = Clear::all);
   void spread(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field,
@@ -51,6 +54,7 @@ class ForceSpreader final : public Spreading {
  private:
   Grid g_;
   ibm::WallSpreading rule_;
+  ibm::DeltaKernel kernel_;
   ibm::FixedScale scale_;
   std::vector<ibm::FixedForce> sum_;  // per lattice node, zero between calls
   std::vector<char> hit_;             // per lattice node: touched by this call
@@ -61,6 +65,7 @@ class ForceSpreader final : public Spreading {
 
 // One-shot convenience: field = spread of F at X (whole field cleared first).
 void spread_forces(const Grid& g, const std::vector<Vec3>& X, const std::vector<Vec3>& F,
-                   std::vector<double>& field, ibm::WallSpreading rule = ibm::WallSpreading::adjoint);
+                   std::vector<double>& field, ibm::WallSpreading rule = ibm::WallSpreading::adjoint,
+                   ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4);
 
 }  // namespace rbc::reference

@@ -46,7 +46,8 @@ struct Stencil1D {
   double w[4] = {0, 0, 0, 0};
 };
 
-RBC_HD_INLINE Stencil1D stencil_cosine4(double X) {
+// The stencil's first node and offset s, without weights (every kernel's stencil starts here).
+RBC_HD_INLINE Stencil1D stencil_origin(double X) {
   Stencil1D st;
   // s = X - (first + 1.5) is exact (Sterbenz) for |X| >= 2, unlike (X - 1.5) - first, which
   // rounds when X - 1.5 crosses a binade. X - 1.5 only picks first; if its rounding crossed an
@@ -59,6 +60,11 @@ RBC_HD_INLINE Stencil1D stencil_cosine4(double X) {
   }
   st.first = static_cast<int>(f);
   st.s = s;
+  return st;
+}
+
+RBC_HD_INLINE Stencil1D stencil_cosine4(double X) {
+  Stencil1D st = stencil_origin(X);
   RBC_UNROLL
   for (int k = 0; k < 4; ++k) st.w[k] = phi_cosine4((k - 1) - st.s);
   return st;

@@ -40,10 +40,11 @@ inline std::vector<Vec3> packed_velocity(const std::vector<double>& u) {
 
 // u_at(x, y, z): a node's velocity (the same doubles in either layout, so the same sum).
 // wall_top / wall_bottom: z-speeds of the walls at Y = ny and Y = 0 during this step.
+// kernel: the scene's cells.delta_kernel (core/ibm/delta_kernel.hpp).
 template <class NodeVelocity>
 RBC_HD_INLINE Vec3 interpolate_velocity_at(const NodeVelocity& u_at, const Grid& g, double wall_top,
-                                           double wall_bottom, Vec3 X) {
-  const MarkerStencil st = marker_stencil(X);
+                                           double wall_bottom, Vec3 X, DeltaKernel kernel = DeltaKernel::cosine4) {
+  const MarkerStencil st = marker_stencil(X, kernel);
   const StencilRows r = stencil_rows(st, g);  // entries in ascending k, as stencil_node
   Vec3 v{0, 0, 0};
   RBC_UNROLL
@@ -71,11 +72,12 @@ RBC_HD_INLINE Vec3 interpolate_velocity_at(const NodeVelocity& u_at, const Grid&
 
 // u: SoA field (u[a * nodes + n]) or packed field (u[n]).
 RBC_HD_INLINE Vec3 interpolate_velocity(const double* u, const Grid& g, double wall_top, double wall_bottom,
-                                        Vec3 X) {
-  return interpolate_velocity_at(FieldVelocity{u, g}, g, wall_top, wall_bottom, X);
+                                        Vec3 X, DeltaKernel kernel = DeltaKernel::cosine4) {
+  return interpolate_velocity_at(FieldVelocity{u, g}, g, wall_top, wall_bottom, X, kernel);
 }
-RBC_HD_INLINE Vec3 interpolate_velocity(const Vec3* u, const Grid& g, double wall_top, double wall_bottom, Vec3 X) {
-  return interpolate_velocity_at(PackedVelocity{u, g}, g, wall_top, wall_bottom, X);
+RBC_HD_INLINE Vec3 interpolate_velocity(const Vec3* u, const Grid& g, double wall_top, double wall_bottom, Vec3 X,
+                                        DeltaKernel kernel = DeltaKernel::cosine4) {
+  return interpolate_velocity_at(PackedVelocity{u, g}, g, wall_top, wall_bottom, X, kernel);
 }
 
 // The interpolated field as a callable (for the node update, node_update.hpp); U = double (SoA)
@@ -85,7 +87,8 @@ struct LatticeVelocityOf {
   const U* u;
   Grid g;
   double wall_top, wall_bottom;
-  RBC_HD_INLINE Vec3 operator()(Vec3 X) const { return interpolate_velocity(u, g, wall_top, wall_bottom, X); }
+  DeltaKernel kernel = DeltaKernel::cosine4;
+  RBC_HD_INLINE Vec3 operator()(Vec3 X) const { return interpolate_velocity(u, g, wall_top, wall_bottom, X, kernel); }
 };
 using LatticeVelocity = LatticeVelocityOf<double>;
 

@@ -1,6 +1,6 @@
 #pragma once
 // The 64 lattice nodes of one marker's delta stencil and their weights D = phi phi phi
-// (eq. delta_f), in the fixed order k = kx + 4 (ky + 4 kz), kx fastest. Both interpolation
+// (eq. delta_f; phi of the scene's kernel, core/ibm/delta_kernel.hpp), in the fixed order k = kx + 4 (ky + 4 kz), kx fastest. Both interpolation
 // and spreading walk this order, on both backends.
 //
 // Boundaries (docs/method/03-immersed-boundary.md, "wall treatment"):
@@ -15,7 +15,7 @@
 //    in bounds should such a marker reach it.
 #include <cstddef>
 
-#include "core/ibm/delta_cosine4.hpp"
+#include "core/ibm/delta_kernel.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/platform.hpp"
 #include "core/vec3.hpp"
@@ -46,8 +46,9 @@ struct MarkerStencil {
   Stencil1D x, y, z;
 };
 
-RBC_HD_INLINE MarkerStencil marker_stencil(Vec3 X) {
-  return {stencil_cosine4(X.x), stencil_cosine4(X.y), stencil_cosine4(X.z)};
+// kernel: the scene's cells.delta_kernel; the default is the paper's (decision 28).
+RBC_HD_INLINE MarkerStencil marker_stencil(Vec3 X, DeltaKernel kernel = DeltaKernel::cosine4) {
+  return {stencil_1d(X.x, kernel), stencil_1d(X.y, kernel), stencil_1d(X.z, kernel)};
 }
 
 // How spreading treats a ghost row (scene key cells.wall_spreading, docs/method/03-immersed-boundary.md):
@@ -62,8 +63,9 @@ enum class WallSpreading { adjoint, mirror };
 
 // The stencil spreading uses: marker_stencil's, with the y weights of ghost rows negated under
 // the adjoint rule (an exact sign flip: D = (wx wy) wz changes sign and nothing else).
-RBC_HD_INLINE MarkerStencil spreading_stencil(Vec3 X, int ny, WallSpreading rule) {
-  MarkerStencil st = marker_stencil(X);
+RBC_HD_INLINE MarkerStencil spreading_stencil(Vec3 X, int ny, WallSpreading rule,
+                                              DeltaKernel kernel = DeltaKernel::cosine4) {
+  MarkerStencil st = marker_stencil(X, kernel);
   if (rule == WallSpreading::adjoint)
     for (int j = 0; j < 4; ++j)
       if (ghost_side(st.y.first + j, ny) != 0) st.y.w[j] = -st.y.w[j];
@@ -76,10 +78,10 @@ RBC_HD_INLINE MarkerStencil spreading_stencil(Vec3 X, int ny, WallSpreading rule
 struct WallShare {
   double top = 0, bottom = 0;
 };
-RBC_HD_INLINE WallShare wall_share(Vec3 X, int ny, WallSpreading rule) {
+RBC_HD_INLINE WallShare wall_share(Vec3 X, int ny, WallSpreading rule, DeltaKernel kernel = DeltaKernel::cosine4) {
   WallShare w;
   if (rule != WallSpreading::adjoint) return w;
-  const Stencil1D sy = stencil_cosine4(X.y);
+  const Stencil1D sy = stencil_1d(X.y, kernel);
   for (int j = 0; j < 4; ++j) {
     const int side = ghost_side(sy.first + j, ny);
     if (side > 0) w.top += 2.0 * sy.w[j];

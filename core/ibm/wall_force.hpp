@@ -25,8 +25,9 @@ inline WallSpreading wall_spreading_of(const std::string& key) {
 struct MarkerWallForce {
   Vec3 top, bottom;
 };
-RBC_HD_INLINE MarkerWallForce marker_wall_force(Vec3 X, Vec3 F, int ny, WallSpreading rule) {
-  const WallShare s = wall_share(X, ny, rule);
+RBC_HD_INLINE MarkerWallForce marker_wall_force(Vec3 X, Vec3 F, int ny, WallSpreading rule,
+                                                DeltaKernel kernel = DeltaKernel::cosine4) {
+  const WallShare s = wall_share(X, ny, rule, kernel);
   return {s.top * F, s.bottom * F};
 }
 
@@ -41,11 +42,11 @@ inline WallExchange sum_wall_forces(const std::vector<MarkerWallForce>& f) {
 }
 
 inline WallExchange direct_wall_force(const std::vector<Vec3>& X, const std::vector<Vec3>& F, int ny,
-                                      WallSpreading rule) {
+                                      WallSpreading rule, DeltaKernel kernel = DeltaKernel::cosine4) {
   WallExchange w{};
   if (rule != WallSpreading::adjoint) return w;
   for (std::size_t m = 0; m < X.size(); ++m) {
-    const MarkerWallForce f = marker_wall_force(X[m], F[m], ny, rule);
+    const MarkerWallForce f = marker_wall_force(X[m], F[m], ny, rule, kernel);
     w.top += f.top;
     w.bottom += f.bottom;
   }

@@ -21,7 +21,8 @@ CellSettings cell_settings(const scene::Scene& s, const LatticeUnits& u) {
           s.indicator_bound,
           s.volume_constraint,
           node_integrator_of(s.integrator),
-          ibm::wall_spreading_of(s.wall_spreading)};
+          ibm::wall_spreading_of(s.wall_spreading),
+          ibm::delta_kernel_of(s.delta_kernel)};
 }
 
 }  // namespace rbc::run

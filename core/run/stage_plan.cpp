@@ -34,7 +34,8 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
       p.run.push_back({"volume-constraint", "projection to V0 every step (Freund 2007)"});
     else
       p.left_out.push_back({"volume-constraint", "cells.volume_constraint = false"});
-    p.run.push_back({"immersed-boundary", "cosine 4-point delta, fixed-point spreading (" + s.wall_spreading +
+    const char* delta = s.delta_kernel == "peskin4" ? "Peskin 4-point delta" : "cosine 4-point delta";
+    p.run.push_back({"immersed-boundary", std::string(delta) + ", fixed-point spreading (" + s.wall_spreading +
                                               " at the walls), " + s.integrator + " node update"});
     if (contrast) {
       std::snprintf(b, sizeof b, "lambda = %g, tau1 = %g, indicator rebuilt every %g dx of motion", s.lambda, u.tau1,

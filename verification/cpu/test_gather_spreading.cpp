@@ -1,7 +1,7 @@
 // The fast CPU gather (cpu/gather_spreading.hpp) against the reference scatter
 // (reference/ibm_spreading.hpp): fixed-point sums, so the same field bit for bit, the same touched
 // nodes and the same scale, for markers in the bulk, near and on both walls, across the periodic
-// seams, under both wall rules, through calls that clear only the previously touched nodes, on 1
+// seams, under both wall rules and both delta kernels, through calls that clear only the previously touched nodes, on 1
 // and 2 OpenMP threads, and with a non-finite force.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -19,9 +19,10 @@ TEST(FastCpu, GatherSpreadingEqualsReferenceScatterBitForBit) {
   const Grid g{13, 10, 11};
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    for (ibm::WallSpreading rule : {ibm::WallSpreading::adjoint, ibm::WallSpreading::mirror}) {
-      reference::ForceSpreader ref(g, rule);
-      cpu::GatherSpreader fast(g, rule);
+    for (ibm::WallSpreading rule : {ibm::WallSpreading::adjoint, ibm::WallSpreading::mirror})
+    for (ibm::DeltaKernel kernel : {ibm::DeltaKernel::cosine4, ibm::DeltaKernel::peskin4}) {
+      reference::ForceSpreader ref(g, rule, kernel);
+      cpu::GatherSpreader fast(g, rule, kernel);
       std::vector<double> a(3 * g.nodes(), 0.0), b(3 * g.nodes(), 0.0);
       for (unsigned call = 0; call < 4; ++call) {  // moving markers, Clear::touched after the first
         const auto X = test::random_markers(700, {-20, -1, -20}, {33, 11, 31}, 40 + call);

@@ -170,6 +170,13 @@ TEST(GpuCoupled, RbcSaosSceneWithTrtTimeSeriesAgree) {
   compare_runs(kRbc, "rbc_saos_trt", kRbcLong + std::vector<std::string>{"fluid.collision=trt"});
 }
 
+// Peskin's 4-point kernel (cells.delta_kernel = "peskin4", core/ibm/delta_kernel.hpp): the same
+// weights on both backends, in interpolation, node update, every spreading and the wall forces.
+TEST(GpuCoupled, RbcSaosSceneWithPeskinKernelTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  compare_runs(kRbc, "rbc_saos_peskin4", kRbcLong + std::vector<std::string>{"cells.delta_kernel=peskin4"});
+}
+
 TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator

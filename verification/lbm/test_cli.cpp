@@ -218,6 +218,32 @@ TEST(Cli, TrtIsChosenByTheSceneAndRefusedWhereUnstable) {
   fs::remove_all(dir);
 }
 
+// cells.delta_kernel chooses the immersed boundary's kernel (core/ibm/delta_kernel.hpp): the run
+// names it among its stages, scene.toml keeps it, both CPU backends give the same bits with it, it
+// changes the result, and a bad value exits 2 naming the key and the allowed values.
+TEST(Cli, DeltaKernelIsChosenByTheScene) {
+  std::string out;
+  EXPECT_EQ(run("info default --set cells.delta_kernel=peskin", &out), 2);
+  EXPECT_NE(out.find("cells.delta_kernel"), std::string::npos) << out;
+  EXPECT_NE(out.find("peskin4"), std::string::npos) << out;
+  const fs::path base = fs::temp_directory_path() / ("rbcrheo_cli_kernel_" + std::to_string(getpid()));
+  fs::remove_all(base);
+  const std::string common = " --set shear.t_end=0.3 --set output.vtk=false --quiet --out ";
+  ASSERT_EQ(run("run default --set cells.delta_kernel=peskin4 --backend reference" + common + (base / "ref").string(),
+                &out), 0) << out;
+  EXPECT_NE(out.find("immersed-boundary: Peskin 4-point delta"), std::string::npos) << out;
+  EXPECT_NE(slurp(base / "ref" / "scene.toml").find("delta_kernel = \"peskin4\""), std::string::npos);
+  ASSERT_EQ(run("run default --set cells.delta_kernel=peskin4 --backend cpu" + common + (base / "cpu").string(), &out),
+            0) << out;
+  ASSERT_EQ(run("run default --backend reference" + common + (base / "cos").string(), &out), 0) << out;
+  EXPECT_NE(out.find("immersed-boundary: cosine 4-point delta"), std::string::npos) << out;
+  const std::string ref = slurp(base / "ref" / "timeseries.csv");
+  EXPECT_GT(ref.size(), 100u);
+  EXPECT_EQ(slurp(base / "cpu" / "timeseries.csv"), ref);  // the gather and the scatter: the same bits
+  EXPECT_NE(slurp(base / "cos" / "timeseries.csv"), ref);
+  fs::remove_all(base);
+}
+
 // `rbcrheo info --json`: one object with the lattice block of summary.json, the cells (2 RBCs at
 // phi = 0.1 in the default 3 x 4 x 3 a0 box: round(0.1 x 36 / 1.5625), decision 45), the stages; a bad scene still exits 2 with the message on stderr.
 TEST(Cli, InfoJson) {

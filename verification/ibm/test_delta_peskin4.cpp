@@ -1,0 +1,199 @@
+// Peskin's standard 4-point kernel (core/ibm/delta_peskin4.hpp, cells.delta_kernel = "peskin4";
+// Peskin 2002, Acta Numerica 11, eq. 6.27): its stencil weights against the defining formula in
+// long double, its moment identities, and what its zero first moment buys: a linear shear flow
+// interpolated exactly and, with the adjoint wall rule, zero net force and torque spread from a
+// force- and torque-free set of markers at any position, where the cosine kernel needs
+// moment-free positions (test_ibm_wall_adjoint.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/ibm/delta_kernel.hpp"
+#include "core/ibm/marker_stencil.hpp"
+#include "core/ibm/wall_force.hpp"
+#include "reference/ibm_interpolation.hpp"
+#include "reference/ibm_spreading.hpp"
+#include "verification/ibm/ibm_test_util.hpp"
+
+using namespace rbc;
+using ibm::DeltaKernel;
+using test::kEps;
+using test::ulp_distance;
+
+namespace {
+
+long double phi_long(long double r) {  // the formula of the header, in long double
+  const long double a = std::fabs(r);
+  if (a >= 2) return 0;
+  if (a <= 1) return (3 - 2 * a + std::sqrt(1 + 4 * a - 4 * a * a)) / 8;
+  return (5 - 2 * a - std::sqrt(-7 + 12 * a - 4 * a * a)) / 8;
+}
+
+}  // namespace
+
+// Weights against the formula. The closed forms round 5 to 6 times (sqrt, 2-3 adds or a square,
+// a division or the exact 1/8): <= 4 ulp. The long-double formula loses bits to cancellation
+// only where a weight is small, so ulps are counted where w >= 1e-3 (at most 10 bits lost of 64)
+// and the absolute error is bounded by 2 eps elsewhere.
+TEST(PeskinDelta, StencilWeightsMatchTheFormula) {
+  double max_ulp = 0, max_abs = 0;
+  const int n = 200001;
+  for (int i = 0; i < n; ++i) {
+    const double X = 10.0 + static_cast<double>(i) / (n - 1);  // s over [0, 1]
+    const ibm::Stencil1D st = ibm::stencil_1d(X, DeltaKernel::peskin4);
+    for (int k = 0; k < 4; ++k) {
+      const long double r = (static_cast<long double>(st.first) + k + 0.5L) - X;
+      const long double ref = phi_long(r);
+      max_abs = std::fmax(max_abs, std::fabs(static_cast<double>(st.w[k] - ref)));
+      if (ref >= 1e-3L) max_ulp = std::fmax(max_ulp, ulp_distance(st.w[k], static_cast<double>(ref)));
+      ASSERT_GE(st.w[k], 0.0);
+      ASSERT_LE(st.w[k], 0.5);  // the bound reach_bound assumes (core/ibm/marker_bins.hpp)
+    }
+    EXPECT_NEAR(ibm::phi_peskin4(static_cast<double>((st.first + 1.5) - X)), st.w[1], 4 * kEps);
+  }
+  std::printf("[ibm] peskin4 weights vs the formula in long double: max %.0f ulp (w >= 1e-3), %.2e abs\n", max_ulp,
+              max_abs);
+  EXPECT_LE(max_ulp, 4);
+  EXPECT_LE(max_abs, 2 * kEps);
+  EXPECT_EQ(ibm::phi_peskin4(0.0), 0.5);
+  EXPECT_EQ(ibm::phi_peskin4(1.0), 0.25);
+  EXPECT_EQ(ibm::phi_peskin4(2.0), 0.0);
+  EXPECT_EQ(ibm::phi_peskin4(-3.0), 0.0);
+  const ibm::Stencil1D on_node = ibm::stencil_1d(10.5, DeltaKernel::peskin4);  // s = 0
+  EXPECT_EQ(on_node.w[0], 0.25);
+  EXPECT_EQ(on_node.w[1], 0.5);
+  EXPECT_EQ(on_node.w[2], 0.25);
+  EXPECT_EQ(on_node.w[3], 0.0);
+}
+
+// The identities of Peskin's kernel, exact in real arithmetic: sum w = 1, even and odd sums 1/2,
+// sum w^2 = 3/8, and the first moment sum r_k w_k = 0 (the cosine kernel's is up to 0.021).
+// Round-off: 4 ulp per weight <= 1/2 plus 3 additions: 4 eps for the sums, 8 eps for the moment
+// (|r_k| <= 2). The stencil's nodes are those of the cosine kernel.
+TEST(PeskinDelta, MomentIdentitiesAndTheSameNodesAsTheCosineKernel) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-40, 40);
+  double e0 = 0, e_even = 0, e2 = 0, e1 = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double X = i < 2000 ? (i - 1000) / 64.0 : U(rng);
+    const ibm::Stencil1D st = ibm::stencil_1d(X, DeltaKernel::peskin4);
+    const ibm::Stencil1D c = ibm::stencil_cosine4(X);
+    ASSERT_EQ(st.first, c.first);
+    ASSERT_EQ(st.s, c.s);
+    double s0 = 0, s_even = 0, s2 = 0, s1 = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double r = (st.first + k + 0.5) - X;
+      s0 += st.w[k];
+      s2 += st.w[k] * st.w[k];
+      s1 += r * st.w[k];
+      if (((st.first + k) & 1) == 0) s_even += st.w[k];
+    }
+    e0 = std::fmax(e0, std::fabs(s0 - 1));
+    e_even = std::fmax(e_even, std::fabs(s_even - 0.5));
+    e2 = std::fmax(e2, std::fabs(s2 - 0.375));
+    e1 = std::fmax(e1, std::fabs(s1));
+  }
+  std::printf("[ibm] peskin4: sum w - 1 %.2e; even - 1/2 %.2e; sum w^2 - 3/8 %.2e; first moment %.2e\n", e0, e_even,
+              e2, e1);
+  EXPECT_LE(e0, 4 * kEps);
+  EXPECT_LE(e_even, 4 * kEps);
+  EXPECT_LE(e2, 4 * kEps);
+  EXPECT_LE(e1, 8 * kEps);
+}
+
+// A Couette profile u_z = G (y - ny/2) with walls moving at +-G ny/2: the ghost rule continues it
+// linearly, so a kernel of zero first moment interpolates it exactly everywhere, the wall rows
+// included; the cosine kernel's error is G m(s), up to 0.021 G. Tolerance: 64 products and sums
+// of |u| <= G ny/2 = 5e-3: 1e-15 absolute is 2e-13 relative.
+TEST(PeskinDelta, InterpolatesACouetteProfileExactlyTheCosineKernelDoesNot) {
+  const Grid g{8, 10, 8};
+  const double G = 1e-3;
+  const double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, G, 0}};
+  const auto u = test::linear_field(g, Vec3{0, 0, -G * g.ny / 2.0}, A);
+  const WallSpeeds walls{G * g.ny / 2.0, -G * g.ny / 2.0};
+  const auto X = test::random_markers(5000, {0, -0.9, 0}, {8, 10.9, 8}, 12);
+  double err[2] = {0, 0};
+  for (DeltaKernel k : {DeltaKernel::cosine4, DeltaKernel::peskin4}) {
+    std::vector<Vec3> v;
+    reference::interpolate_velocities(u, g, walls, X, v, k);
+    for (std::size_t m = 0; m < X.size(); ++m)
+      err[k == DeltaKernel::peskin4] = std::fmax(err[k == DeltaKernel::peskin4],
+                                                 std::fabs(v[m].z - G * (X[m].y - g.ny / 2.0)) / G);
+  }
+  std::printf("[ibm] Couette profile interpolated: max |error| / G = %.2e (cosine4), %.2e (peskin4)\n", err[0],
+              err[1]);
+  EXPECT_GT(err[0], 0.02);   // the cosine kernel's first moment, max 0.0211 (test_delta_cosine4.cpp)
+  EXPECT_LE(err[1], 1e-12);  // exact up to round-off
+}
+
+// With the adjoint rule, a set of markers of zero net force and zero net torque anywhere within 2
+// spacings of the walls spreads zero net force and torque onto fluid plus walls: the transpose of
+// an interpolation that is exact for rigid motions. The cosine kernel leaves a torque at generic
+// positions (its first moment). The power identity of the adjoint rule holds for either kernel.
+TEST(PeskinDelta, ZeroForceAndTorqueSetSpreadsZeroTorqueAtAnyPosition) {
+  const Grid g{12, 10, 12};
+  // x, z in [2.5, 9.5]: no stencil crosses the periodic seam, so node positions need no unwrapping.
+  auto X = test::random_markers(40, {2.5, -0.9, 2.5}, {9.5, 2, 9.5}, 21);
+  const auto Xt = test::random_markers(40, {2.5, 8, 2.5}, {9.5, 10.9, 9.5}, 22);
+  X.insert(X.end(), Xt.begin(), Xt.end());
+  std::vector<Vec3> F;
+  for (std::size_t p = 0; p < X.size(); p += 2) {  // pairs with opposite forces along their separation
+    const Vec3 d = X[p] - X[p + 1];
+    F.push_back(0.3 * d);
+    F.push_back(-0.3 * d);
+  }
+  const Vec3 c{6, 5, 6};
+  double torque[2] = {0, 0};
+  for (DeltaKernel k : {DeltaKernel::cosine4, DeltaKernel::peskin4}) {
+    std::vector<double> f;
+    reference::spread_forces(g, X, F, f, ibm::WallSpreading::adjoint, k);
+    const std::size_t N = g.nodes();
+    long double Ft[3] = {0, 0, 0}, Tt[3] = {0, 0, 0};
+    auto add = [&](Vec3 r, Vec3 q) {
+      Ft[0] += q.x, Ft[1] += q.y, Ft[2] += q.z;
+      const Vec3 t = cross(r, q);
+      Tt[0] += t.x, Tt[1] += t.y, Tt[2] += t.z;
+    };
+    for (int z = 0; z < g.nz; ++z)
+      for (int y = 0; y < g.ny; ++y)
+        for (int x = 0; x < g.nx; ++x) {
+          const std::size_t n = g.index(x, y, z);
+          add(Vec3{x + 0.5, y + 0.5, z + 0.5} - c, Vec3{f[n], f[N + n], f[2 * N + n]});
+        }
+    for (std::size_t m = 0; m < X.size(); ++m) {  // each wall's share acts at (X.x, wall, X.z)
+      const ibm::MarkerWallForce w = ibm::marker_wall_force(X[m], F[m], g.ny, ibm::WallSpreading::adjoint, k);
+      add(Vec3{X[m].x, static_cast<double>(g.ny), X[m].z} - c, w.top);
+      add(Vec3{X[m].x, 0.0, X[m].z} - c, w.bottom);
+    }
+    double fmax = 0, tmax = 0;
+    for (int a = 0; a < 3; ++a) {
+      fmax = std::max(fmax, std::fabs(static_cast<double>(Ft[a])));
+      tmax = std::max(tmax, std::fabs(static_cast<double>(Tt[a])));
+    }
+    torque[k == DeltaKernel::peskin4] = tmax;
+    // |F| <= 3.5, |r| <= 8, 80 markers: round-off and quantization below 1e-12.
+    EXPECT_LE(fmax, 1e-12) << ibm::delta_kernel_name(k);
+
+    // Power: sum F.v = sum f.u + walls, for a random field (linear in u: any field will do).
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> U(-0.05, 0.05);
+    std::vector<double> u(3 * N);
+    for (double& x : u) x = U(rng);
+    const WallSpeeds ws{0.03, -0.02};
+    std::vector<Vec3> v;
+    reference::interpolate_velocities(u, g, ws, X, v, k);
+    const WallExchange W = ibm::direct_wall_force(X, F, g.ny, ibm::WallSpreading::adjoint, k);
+    long double pm = 0, pf = 0, scale = 0;
+    for (std::size_t m = 0; m < X.size(); ++m) pm += dot(F[m], v[m]), scale += norm(F[m]) * 0.05 * std::sqrt(3.0);
+    for (std::size_t i = 0; i < f.size(); ++i) pf += static_cast<long double>(f[i]) * u[i];
+    const double err = std::fabs(static_cast<double>(pm - pf) - (W.top.z * ws.top + W.bottom.z * ws.bottom));
+    EXPECT_LE(err, 1e-12 * static_cast<double>(scale)) << ibm::delta_kernel_name(k);  // as test_ibm_wall_adjoint
+  }
+  std::printf("[ibm] zero-force, zero-torque pairs at random positions near the walls: |net torque| %.2e "
+              "(cosine4), %.2e (peskin4)\n",
+              torque[0], torque[1]);
+  EXPECT_GT(torque[0], 1e-3);  // the cosine kernel's first moment, ~0.02 |F| per marker
+  EXPECT_LE(torque[1], 1e-12);
+}
