@@ -36,7 +36,7 @@ void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::St
     j.field("volume_fraction", N * V * u.a0 * u.a0 * u.a0 / static_cast<double>(u.grid.nodes()));
     j.field("membrane_stability_number", u.membrane_stability_number);
     j.field("coupling_number", u.coupling_number);
-    if (!s.oscillatory()) j.field("predicted_D_swing_percent", predicted_steady_swing_percent(u.mesh_spacing));
+    if (!s.oscillatory()) j.field("predicted_D_swing_percent", predicted_steady_swing_percent(u.mesh_spacing, s.delta_kernel));
   } else {
     j.field("cells", 0);
   }

@@ -222,8 +222,11 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
                   u.coupling_number <= kStableCouplingNumber ? "ok, <=" : "ABOVE", kStableCouplingNumber);
     row("coupling number", u.coupling_number, note);
     if (!s.oscillatory())
-      row("predicted D swing [%]", predicted_steady_swing_percent(u.mesh_spacing),
-          "steady shear, from h [dx]: measured on a capsule (docs/stability.md); h >= 1.2 dx keeps it near 1%");
+      row("predicted D swing [%]", predicted_steady_swing_percent(u.mesh_spacing, s.delta_kernel),
+          s.delta_kernel == "peskin4"
+              ? "steady shear, Peskin kernel: measured on a capsule at h = 0.60 dx (docs/stability.md)"
+              : "steady shear, from h [dx]: measured on a capsule (docs/stability.md); h >= 1.2 dx or "
+                "cells.delta_kernel = \"peskin4\" keeps it near 1%");
     if (s.count > 1 || s.phi > 0) {
       const membrane::TriMesh ref = cells::reference_shape(s);
       const double V = cells::reference_volume(ref);
@@ -243,7 +246,8 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
   return o.str();
 }
 
-double predicted_steady_swing_percent(double h) {
+double predicted_steady_swing_percent(double h, const std::string& delta_kernel) {
+  if (delta_kernel == "peskin4") return 0.46;
   static constexpr double kH[] = {0.453, 0.604, 0.904, 1.206}, kSwing[] = {9.78, 9.33, 7.10, 1.48};
   if (h <= kH[0]) return kSwing[0];
   for (int k = 1; k < 4; ++k)

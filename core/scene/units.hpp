@@ -67,7 +67,9 @@ inline constexpr double kUnstableCouplingNumber = 10.9;
 // The swing of Taylor's D in steady shear that a membrane mesh of spacing h [dx] gives with the
 // paper's cosine kernel, interpolated in h from the measured capsule (C = 10, Ca0 = 0.01, a0 = 6
 // and 8; docs/stability.md, "Why a stable capsule's D swings"): 9.78% at h = 0.453, 9.33% at 0.604,
-// 7.10% at 0.904, 1.48% at 1.206 dx; outside that range the nearest measured value. Percent.
-double predicted_steady_swing_percent(double mesh_spacing_dx);
+// 7.10% at 0.904, 1.48% at 1.206 dx; outside that range the nearest measured value. With Peskin's
+// kernel (cells.delta_kernel = "peskin4", decision 49) the one measurement, 0.46% at 0.604 dx.
+// Percent.
+double predicted_steady_swing_percent(double mesh_spacing_dx, const std::string& delta_kernel = "cosine4");
 
 }  // namespace rbc

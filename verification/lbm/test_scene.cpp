@@ -253,4 +253,5 @@ TEST(Units, CouplingNumberWarnsWhereSigmaDoesNot) {
   EXPECT_NEAR(predicted_steady_swing_percent(one.mesh_spacing), 9.33, 0.01);  // measured h, measured swing
   EXPECT_NEAR(predicted_steady_swing_percent(three.mesh_spacing), 1.48, 0.01);
   EXPECT_DOUBLE_EQ(predicted_steady_swing_percent(0.1), 9.78);  // outside the measured range: nearest
+  EXPECT_DOUBLE_EQ(predicted_steady_swing_percent(one.mesh_spacing, "peskin4"), 0.46);  // the key's run, same case
 }
