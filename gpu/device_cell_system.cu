@@ -163,9 +163,8 @@ void DeviceCellSystem::attach(FluidSolver& fluid) { device_of(fluid); }
 void DeviceCellSystem::membrane_forces(double x_scale, double F_scale) {
   Impl& d = *d_;
   d.clock.begin(kMembrane);
-  d.scale(d.X.data(), x_scale, d.x_a0.data());
-  d.membrane.membrane_node_forces(d.x_a0.data(), d.nc, d.f.data());  // [Gs a0], on the fluid
-  d.scale(d.f.data(), F_scale, d.F.data());
+  // F = F_scale f(x_scale X): f [Gs a0], the force on the fluid; the scalings fused into the kernels
+  d.membrane.membrane_node_forces(d.X.data(), x_scale, d.nc, F_scale, d.F.data());
   d.clock.end(kMembrane);
 }
 

@@ -95,21 +95,34 @@ __device__ T cell_sum(int n, Term term, BlockShared& sh) {
   return block_lane_sum<T>(n, term, reinterpret_cast<T*>(sh.stage));
 }
 
+// A cell's node positions as the membrane sees them: k x_i, the scaling fused into the load
+// (k X_i with X in lattice units and k = 1/a0 is the reference's x = X/a0 product, so the same
+// bits; k = 1 for positions already in a0 units, exact).
+struct CellPositions {
+  const Vec3* xc;
+  double k;
+  __device__ Vec3 operator[](int i) const { return k * xc[i]; }
+};
+
 // reference cell_centroid (core/membrane/cell_centroid.hpp): o = (1/nn) sum_i x_i.
-__device__ Vec3 block_centroid(const Vec3* xc, int nn, BlockShared& sh) {
+__device__ Vec3 block_centroid(CellPositions xc, int nn, BlockShared& sh) {
   const Vec3 s = cell_sum<Vec3>(nn, [xc](int i) { return xc[i]; }, sh);
   return (1.0 / nn) * s;
 }
+__device__ Vec3 block_centroid(const Vec3* xc, int nn, BlockShared& sh) { return block_centroid({xc, 1.0}, nn, sh); }
 
 // reference cell_volume: V = sum_e element_volume(o, ...) (divergence theorem).
 // Also returns the centroid it used in *o.
-__device__ double block_volume(const MeshView& m, const Vec3* xc, BlockShared& sh, Vec3* o_out = nullptr) {
+__device__ double block_volume(const MeshView& m, CellPositions xc, BlockShared& sh, Vec3* o_out = nullptr) {
   const Vec3 o = block_centroid(xc, m.nn, sh);
   if (o_out) *o_out = o;
   return cell_sum<double>(m.ne, [&](int e) {
     const Tri t = m.tri[e];
     return membrane::element_volume(o, xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]);
   }, sh);
+}
+__device__ double block_volume(const MeshView& m, const Vec3* xc, BlockShared& sh, Vec3* o_out = nullptr) {
+  return block_volume(m, CellPositions{xc, 1.0}, sh, o_out);
 }
 
 // reference cell_volume_gradient: g_i = sum over the node's incidences (CSR order) of the
@@ -172,29 +185,32 @@ __global__ void __launch_bounds__(kBlock) gather(MeshView m, long long total, co
 
 // ---- (3) fused node forces -----------------------------------------------------------------------
 
-// Per-cell V and the centroid it used, for the penalty term (reference volume_penalty_pass).
-__global__ void __launch_bounds__(kBlock) cell_volume_kernel(MeshView m, const Vec3* __restrict__ x,
+// Per-cell V and the centroid it used, for the penalty term (reference volume_penalty_pass), of
+// the positions x_scale x.
+__global__ void __launch_bounds__(kBlock) cell_volume_kernel(MeshView m, const Vec3* __restrict__ x, double x_scale,
                                                              double* __restrict__ V, Vec3* __restrict__ o) {
   __shared__ BlockShared sh;
   const long long c = blockIdx.x;
   Vec3 oc;
-  const double Vc = block_volume(m, x + c * m.nn, sh, &oc);
+  const double Vc = block_volume(m, CellPositions{x + c * m.nn, x_scale}, sh, &oc);
   if (threadIdx.x == 0) V[c] = Vc, o[c] = oc;
 }
 
 // One thread per (cell, node): the contributions that (1) stores per item, recomputed at each
 // incidence and added in gather's order (elastic, bending, penalty; CSR order within each):
 // same functions, same inputs, same sums, with nothing per item going through memory. kb = 0
-// skips bending, V = nullptr the penalty.
+// skips bending, V = nullptr the penalty. The unit scalings are fused into the loads and the
+// store (core/run/cell_stepper.hpp: x = x_scale X, F = F_scale f, the reference's products).
 template <class Law>
 __global__ void __launch_bounds__(kBlock)
     node_forces(Law law, MeshView m, double kb, double kV, double V0, const double* __restrict__ V,
-                const Vec3* __restrict__ o, const Vec3* __restrict__ x, long long total, Vec3* __restrict__ f) {
+                const Vec3* __restrict__ o, const Vec3* __restrict__ x, double x_scale, double F_scale,
+                long long total, Vec3* __restrict__ f) {
   const long long g = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (g >= total) return;
   const long long c = g / m.nn;
   const int i = static_cast<int>(g % m.nn);
-  const Vec3* xc = x + c * m.nn;
+  const CellPositions xc{x + c * m.nn, x_scale};
   Vec3 s{};
   for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) {
     const int ent = m.ie_ent[j], e = ent / 3;
@@ -215,7 +231,7 @@ __global__ void __launch_bounds__(kBlock)
       membrane::element_volume_gradient(o[c], xc[t.v[0]], xc[t.v[1]], xc[t.v[2]], ge);
       s += membrane::volume_penalty_force(kV, V[c], V0, ge[ent % 3]);
     }
-  f[g] = s;
+  f[g] = F_scale * s;
 }
 
 // ---- volume projection ------------------------------------------------------------------------
@@ -340,7 +356,7 @@ struct GpuMembrane::Impl {
     RBC_CUDA_CHECK_LAUNCH();
   }
 
-  void run_node_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
+  void run_node_forces(const Vec3* d_x, double x_scale, int ncells, double F_scale, Vec3* d_f) {
     const long long n = static_cast<long long>(ncells) * nn();
     if (n == 0) return;
     const double kb = params.kb != 0.0 ? params.kb_discrete() : 0.0;  // kb = 0 -> no bending stage
@@ -348,16 +364,17 @@ struct GpuMembrane::Impl {
     if (params.kV != 0.0) {
       cell_V.resize(ncells);
       cell_o.resize(ncells);
-      cell_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(view(), d_x, cell_V.data(), cell_o.data());
+      cell_volume_kernel<<<static_cast<unsigned>(ncells), kBlock>>>(view(), d_x, x_scale, cell_V.data(),
+                                                                    cell_o.data());
       RBC_CUDA_CHECK_LAUNCH();
       V = cell_V.data();
     }
     if (params.law == membrane::ElasticLaw::Skalak)
       node_forces<<<grid_of(n), kBlock>>>(membrane::SkalakLaw{params.C}, view(), kb, params.kV, ref.volume0, V,
-                                          cell_o.data(), d_x, n, d_f);
+                                          cell_o.data(), d_x, x_scale, F_scale, n, d_f);
     else
       node_forces<<<grid_of(n), kBlock>>>(membrane::NeoHookeanLaw{}, view(), kb, params.kV, ref.volume0, V,
-                                          cell_o.data(), d_x, n, d_f);
+                                          cell_o.data(), d_x, x_scale, F_scale, n, d_f);
     RBC_CUDA_CHECK_LAUNCH();
   }
   // The per-item stretches, tensions and angles, without the per-item forces.
@@ -427,8 +444,12 @@ void GpuMembrane::membrane_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
 }
 
 void GpuMembrane::membrane_node_forces(const Vec3* d_x, int ncells, Vec3* d_f) {
+  membrane_node_forces(d_x, 1.0, ncells, 1.0, d_f);  // x 1.0 is exact: the same bits
+}
+
+void GpuMembrane::membrane_node_forces(const Vec3* d_X, double x_scale, int ncells, double F_scale, Vec3* d_F) {
   impl_->check(ncells);
-  impl_->run_node_forces(d_x, ncells, d_f);
+  impl_->run_node_forces(d_X, x_scale, ncells, F_scale, d_F);
 }
 
 void GpuMembrane::element_diagnostics(const Vec3* d_x, int ncells) {

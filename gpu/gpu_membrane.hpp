@@ -43,6 +43,9 @@ class GpuMembrane {
   // The same f in one pass over the nodes (each item's contribution recomputed at its
   // incidences, same bits), without the per-element arrays: the coupled step's call.
   void membrane_node_forces(const Vec3* d_x, int ncells, Vec3* d_f);
+  // The same from lattice-unit positions: F = F_scale f(x_scale X), the two scalings fused into the
+  // kernels' loads and store (the reference's products, so the same bits; no x or f array).
+  void membrane_node_forces(const Vec3* d_X, double x_scale, int ncells, double F_scale, Vec3* d_F);
   // The per-element (and per-edge, kb != 0) arrays below at x, without the forces.
   void element_diagnostics(const Vec3* d_x, int ncells);
   void elastic_forces(const Vec3* d_x, int ncells, Vec3* d_f);
