@@ -20,11 +20,14 @@ double steady_fluctuation(const std::vector<double>& x) {
   return mean != 0 ? sigma / std::fabs(mean) : std::numeric_limits<double>::quiet_NaN();
 }
 
-// Least squares x ~ m + sum_{h=1..3} (a_h cos h w t + b_h sin h w t), w = 2 pi f.
-double periodic_fluctuation(const std::vector<double>& t, const std::vector<double>& x, double f) {
+// Least squares x ~ m + sum_{h=1..3} (a_h cos h w t + b_h sin h w t), w = 2 pi f: the RMS of the
+// residual and the RMS of the fitted oscillation.
+struct HarmonicFit {
+  double residual, harmonics;
+};
+static HarmonicFit harmonic_fit(const std::vector<double>& t, const std::vector<double>& x, double f) {
   constexpr int H = 3;
   const Eigen::Index n = static_cast<Eigen::Index>(t.size());
-  if (n < 2 * H + 2) return std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXd A(n, 2 * H + 1);
   Eigen::VectorXd b(n);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -39,7 +42,60 @@ double periodic_fluctuation(const std::vector<double>& t, const std::vector<doub
   const double rms = std::sqrt((A * p - b).squaredNorm() / static_cast<double>(n));
   double harmonics = 0;  // RMS of the fitted oscillation: sum over h of (a_h^2 + b_h^2)/2
   for (int k = 1; k <= 2 * H; ++k) harmonics += 0.5 * p(k) * p(k);
-  return harmonics > 0 ? rms / std::sqrt(harmonics) : std::numeric_limits<double>::quiet_NaN();
+  return {rms, std::sqrt(harmonics)};
+}
+
+double periodic_fluctuation(const std::vector<double>& t, const std::vector<double>& x, double f) {
+  if (t.size() < 8) return std::numeric_limits<double>::quiet_NaN();
+  const HarmonicFit h = harmonic_fit(t, x, f);
+  return h.harmonics > 0 ? h.residual / h.harmonics : std::numeric_limits<double>::quiet_NaN();
+}
+
+// What the least-squares fit x ~ m + a cos wt + b sin wt explains: |x|^2 - |x - fit|^2 = p . (A^T x).
+// (Its amplitude is not the criterion: over a window that is not a whole number of periods the
+// amplitude peaks off the true period, while the explained part is largest at it.)
+static double sinusoid_explained(const std::vector<double>& t, const std::vector<double>& x, double w) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < t.size(); ++j) {
+    const Eigen::Vector3d r(1.0, std::cos(w * t[j]), std::sin(w * t[j]));
+    A += r * r.transpose();
+    b += x[j] * r;
+  }
+  return A.ldlt().solve(b).dot(b);
+}
+
+double dominant_period(const std::vector<double>& t, const std::vector<double>& x, double p_min, double p_max) {
+  constexpr int K = 400;
+  if (t.size() < 8 || !(p_min > 0) || !(p_max > p_min)) return std::numeric_limits<double>::quiet_NaN();
+  const double l0 = std::log(p_min), dl = (std::log(p_max) - l0) / (K - 1);
+  std::vector<double> amp(K);
+  int best = 0;
+  for (int k = 0; k < K; ++k) {
+    amp[k] = sinusoid_explained(t, x, 2.0 * M_PI / std::exp(l0 + k * dl));
+    if (amp[k] > amp[best]) best = k;
+  }
+  // Golden-section search, within 3 grid steps of the best one (in log P), for the period whose
+  // mean and three harmonics leave the least residual (a second harmonic moves the single
+  // sinusoid's optimum a little): 60 steps shrink the bracket by 0.618^60 ~ 3e-13.
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = l0 + std::max(best - 3, 0) * dl, b = l0 + std::min(best + 3, K - 1) * dl;
+  auto A = [&](double l) { return -harmonic_fit(t, x, std::exp(-l)).residual; };
+  double c = b - g * (b - a), d = a + g * (b - a), fc = A(c), fd = A(d);
+  for (int it = 0; it < 60; ++it) {
+    if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = A(c);
+    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = A(d);
+  }
+  return std::exp(0.5 * (a + b));
+}
+
+PeriodicReading periodic_reading(const std::vector<double>& t, const std::vector<double>& x) {
+  PeriodicReading r{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  if (t.size() < 8) return r;
+  const double span = t.back() - t.front(), dt = span / static_cast<double>(t.size() - 1);
+  r.period = dominant_period(t, x, 4 * dt, span / 1.5);
+  if (std::isfinite(r.period)) r.residual = periodic_fluctuation(t, x, 1.0 / r.period);
+  return r;
 }
 
 QualityReport assess_quality(const std::vector<std::string>& names, const std::vector<std::vector<double>>& columns,
@@ -60,13 +116,22 @@ QualityReport assess_quality(const std::vector<std::string>& names, const std::v
     for (std::size_t k : rows) tt.push_back(t[k]), xx.push_back(columns[c][k]);
     const double v = periodic ? periodic_fluctuation(tt, xx, f) : steady_fluctuation(xx);
     q.fluctuation.emplace_back(names[c], v);
+    PeriodicReading p;
+    if (!periodic) q.readings.emplace_back(names[c], p = periodic_reading(tt, xx));
     if (std::find(headline.begin(), headline.end(), names[c]) != headline.end() && v > kFluctuationWarning) {
-      char b[256];
-      std::snprintf(b, sizeof b,
-                    "%s fluctuates by %.1f%% %s over t >= %g (bound %.0f%%): the run has not settled to %s "
-                    "(docs/stability.md, \"Quality\")",
-                    names[c].c_str(), 100 * v, periodic ? "of its periodic part" : "of its mean", t_from,
-                    100 * kFluctuationWarning, periodic ? "a periodic state" : "a steady state");
+      char b[400];
+      if (!periodic && p.residual <= kFluctuationWarning)  // a periodic state, not noise
+        std::snprintf(b, sizeof b,
+                      "%s fluctuates by %.1f%% of its mean over t >= %g (bound %.0f%%), but periodically: period "
+                      "%.3g strain units, %.1f%% left by its mean and three harmonics (a tumbling or swinging "
+                      "cell, or a membrane pattern carried round by tank-treading; docs/stability.md, \"Quality\")",
+                      names[c].c_str(), 100 * v, t_from, 100 * kFluctuationWarning, p.period, 100 * p.residual);
+      else
+        std::snprintf(b, sizeof b,
+                      "%s fluctuates by %.1f%% %s over t >= %g (bound %.0f%%): the run has not settled to %s "
+                      "(docs/stability.md, \"Quality\")",
+                      names[c].c_str(), 100 * v, periodic ? "of its periodic part" : "of its mean", t_from,
+                      100 * kFluctuationWarning, periodic ? "a periodic state" : "a steady state");
       q.warnings.push_back(b);
     }
   }

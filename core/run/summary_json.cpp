@@ -66,6 +66,14 @@ std::string summary_json(const scene::Scene& s, const LatticeUnits& u, const Run
     j.key("fluctuation").begin_object();
     for (const auto& [name, v] : r.quality.fluctuation) j.field(name.c_str(), v);
     j.end_object();
+    if (!r.quality.periodic) {  // steady shear: each column read as periodic at its dominant period
+      j.key("dominant_period").begin_object();
+      for (const auto& [name, p] : r.quality.readings) j.field(name.c_str(), p.period);
+      j.end_object();
+      j.key("periodic_residual").begin_object();
+      for (const auto& [name, p] : r.quality.readings) j.field(name.c_str(), p.residual);
+      j.end_object();
+    }
     j.field("warnings", r.quality.warnings);
     j.end_object();
   }

@@ -72,3 +72,49 @@ TEST(SignalQuality, WarnsOnTheSwingNotOnTheSettledRun) {
   EXPECT_EQ(good.fluctuation[2].first, "taylor_D");
   EXPECT_NEAR(good.fluctuation[2].second, 0.001, 0.0002);  // the noise's 0.1%, within its sampling error
 }
+
+// In steady shear the dominant period is found to within the grid's refinement: a sinusoid of
+// period 2.5 (the capsule's swing) in 0.1% noise over 6 periods; the periodic residual at that
+// period is the noise over the sinusoid's RMS (0.001 x 0.0225 / (0.00205 / sqrt 2) = 1.6%), within
+// its sampling error. Pure noise has no period that explains it: its residual stays near 1.
+TEST(SignalQuality, DominantPeriodAndItsResidual) {
+  const auto t = times(1500, 0.01);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> x, n;
+  for (double s : t) {
+    x.push_back(0.0225 + 0.00205 * std::sin(2 * M_PI * s / 2.5) + 0.0225 * 0.001 * noise(rng));
+    n.push_back(1.0 + 0.05 * noise(rng));
+  }
+  const auto r = analysis::periodic_reading(t, x);
+  EXPECT_NEAR(r.period, 2.5, 1e-3 * 2.5);  // the noise moves the best-fit period by ~1e-4 here
+  EXPECT_NEAR(r.residual, 0.0225 * 0.001 / (0.00205 / std::sqrt(2.0)), 0.003);
+  EXPECT_GT(analysis::periodic_reading(t, n).residual, 0.8);  // 7 fitted terms of 1500 noisy samples
+}
+
+// A tumbling cell's mu_sp (period 11.5 strain, +-28% with a second harmonic, as the paper's RBC in
+// steady shear, docs/stability.md) is warned about as periodic, with its period; 5% white noise
+// is warned about as not settled.
+TEST(SignalQuality, WarnsThatATumblingSignalIsPeriodicAndNoiseIsNot) {
+  std::vector<double> t;
+  for (int k = 0; k <= 600; ++k) t.push_back(30.0 + 0.05 * k);  // t >= 30 over 30 strain units
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> tumbling, noisy, one(t.size(), 1.0), d(t.size(), 0.02);
+  for (double s : t) {
+    const double w = 2 * M_PI * s / 11.5;
+    tumbling.push_back(0.05 * (1 + 0.28 * std::cos(w) + 0.08 * std::cos(2 * w + 0.3)));
+    noisy.push_back(0.05 * (1 + 0.05 * noise(rng)));
+  }
+  const std::vector<std::string> names = {"t", "gamma_dot", "wall_stress", "mu_sp", "taylor_D"};
+  const auto a = analysis::assess_quality(names, {t, one, one, tumbling, d}, false, 0, 30);
+  ASSERT_EQ(a.warnings.size(), 1u);
+  EXPECT_NE(a.warnings[0].find("mu_sp fluctuates by 20."), std::string::npos) << a.warnings[0];
+  EXPECT_NE(a.warnings[0].find("but periodically: period 11.5"), std::string::npos) << a.warnings[0];
+  ASSERT_EQ(a.readings.size(), 3u);
+  EXPECT_EQ(a.readings[1].first, "mu_sp");
+  EXPECT_LT(a.readings[1].second.residual, 1e-6);  // two harmonics of the found period: explained
+  const auto b = analysis::assess_quality(names, {t, one, one, noisy, d}, false, 0, 30);
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_NE(b.warnings[0].find("has not settled to a steady state"), std::string::npos) << b.warnings[0];
+}
