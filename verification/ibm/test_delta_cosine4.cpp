@@ -7,6 +7,7 @@
 
 #include "core/ibm/delta_cosine4.hpp"
 #include "verification/ibm/ibm_test_util.hpp"
+#include "verification/ibm/stencil_sums.hpp"
 
 using namespace rbc;
 using test::kEps;
@@ -91,15 +92,9 @@ TEST(IbmDelta, StencilMomentIdentities) {
     // nodes first-1 and first+4 lie outside the support
     ASSERT_GE(X - (st.first - 1 + 0.5), 2.0);
     ASSERT_GE((st.first + 4 + 0.5) - X, 2.0);
-    double s0 = 0, s_even = 0, s2 = 0, s1 = 0;
-    for (int k = 0; k < 4; ++k) {
-      const double r = (st.first + k + 0.5) - X;
-      ASSERT_LT(std::fabs(r), 2.0 + 1e-12);
-      s0 += st.w[k];
-      s2 += st.w[k] * st.w[k];
-      s1 += r * st.w[k];
-      if (((st.first + k) & 1) == 0) s_even += st.w[k];
-    }
+    for (int k = 0; k < 4; ++k) ASSERT_LT(std::fabs((st.first + k + 0.5) - X), 2.0 + 1e-12);
+    const test::StencilSums sums = test::stencil_sums(st, X);
+    const double s0 = sums.s0, s_even = sums.even, s2 = sums.s2, s1 = sums.s1;
     e0 = std::fmax(e0, std::fabs(s0 - 1));
     e_even = std::fmax(e_even, std::fabs(s_even - 0.5));
     e2 = std::fmax(e2, std::fabs(s2 - 0.375));

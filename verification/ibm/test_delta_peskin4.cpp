@@ -16,6 +16,7 @@
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_spreading.hpp"
 #include "verification/ibm/ibm_test_util.hpp"
+#include "verification/ibm/stencil_sums.hpp"
 
 using namespace rbc;
 using ibm::DeltaKernel;
@@ -82,18 +83,11 @@ TEST(PeskinDelta, MomentIdentitiesAndTheSameNodesAsTheCosineKernel) {
     const ibm::Stencil1D c = ibm::stencil_cosine4(X);
     ASSERT_EQ(st.first, c.first);
     ASSERT_EQ(st.s, c.s);
-    double s0 = 0, s_even = 0, s2 = 0, s1 = 0;
-    for (int k = 0; k < 4; ++k) {
-      const double r = (st.first + k + 0.5) - X;
-      s0 += st.w[k];
-      s2 += st.w[k] * st.w[k];
-      s1 += r * st.w[k];
-      if (((st.first + k) & 1) == 0) s_even += st.w[k];
-    }
-    e0 = std::fmax(e0, std::fabs(s0 - 1));
-    e_even = std::fmax(e_even, std::fabs(s_even - 0.5));
-    e2 = std::fmax(e2, std::fabs(s2 - 0.375));
-    e1 = std::fmax(e1, std::fabs(s1));
+    const test::StencilSums m = test::stencil_sums(st, X);
+    e0 = std::fmax(e0, std::fabs(m.s0 - 1));
+    e_even = std::fmax(e_even, std::fabs(m.even - 0.5));
+    e2 = std::fmax(e2, std::fabs(m.s2 - 0.375));
+    e1 = std::fmax(e1, std::fabs(m.s1));
   }
   std::printf("[ibm] peskin4: sum w - 1 %.2e; even - 1/2 %.2e; sum w^2 - 3/8 %.2e; first moment %.2e\n", e0, e_even,
               e2, e1);
@@ -150,31 +144,10 @@ TEST(PeskinDelta, ZeroForceAndTorqueSetSpreadsZeroTorqueAtAnyPosition) {
     std::vector<double> f;
     reference::spread_forces(g, X, F, f, ibm::WallSpreading::adjoint, k);
     const std::size_t N = g.nodes();
-    long double Ft[3] = {0, 0, 0}, Tt[3] = {0, 0, 0};
-    auto add = [&](Vec3 r, Vec3 q) {
-      Ft[0] += q.x, Ft[1] += q.y, Ft[2] += q.z;
-      const Vec3 t = cross(r, q);
-      Tt[0] += t.x, Tt[1] += t.y, Tt[2] += t.z;
-    };
-    for (int z = 0; z < g.nz; ++z)
-      for (int y = 0; y < g.ny; ++y)
-        for (int x = 0; x < g.nx; ++x) {
-          const std::size_t n = g.index(x, y, z);
-          add(Vec3{x + 0.5, y + 0.5, z + 0.5} - c, Vec3{f[n], f[N + n], f[2 * N + n]});
-        }
-    for (std::size_t m = 0; m < X.size(); ++m) {  // each wall's share acts at (X.x, wall, X.z)
-      const ibm::MarkerWallForce w = ibm::marker_wall_force(X[m], F[m], g.ny, ibm::WallSpreading::adjoint, k);
-      add(Vec3{X[m].x, static_cast<double>(g.ny), X[m].z} - c, w.top);
-      add(Vec3{X[m].x, 0.0, X[m].z} - c, w.bottom);
-    }
-    double fmax = 0, tmax = 0;
-    for (int a = 0; a < 3; ++a) {
-      fmax = std::max(fmax, std::fabs(static_cast<double>(Ft[a])));
-      tmax = std::max(tmax, std::fabs(static_cast<double>(Tt[a])));
-    }
-    torque[k == DeltaKernel::peskin4] = tmax;
+    const test::NetLoad net = test::net_force_and_torque(g, f, X, F, ibm::WallSpreading::adjoint, k, c);
+    torque[k == DeltaKernel::peskin4] = net.torque;
     // |F| <= 3.5, |r| <= 8, 80 markers: round-off and quantization below 1e-12.
-    EXPECT_LE(fmax, 1e-12) << ibm::delta_kernel_name(k);
+    EXPECT_LE(net.force, 1e-12) << ibm::delta_kernel_name(k);
 
     // Power: sum F.v = sum f.u + walls, for a random field (linear in u: any field will do).
     std::mt19937_64 rng(5);

@@ -16,6 +16,7 @@
 #include "reference/ibm_interpolation.hpp"
 #include "reference/ibm_spreading.hpp"
 #include "verification/ibm/ibm_test_util.hpp"
+#include "verification/ibm/stencil_sums.hpp"
 
 using namespace rbc;
 using ibm::WallSpreading;
@@ -93,29 +94,8 @@ TEST(IbmWallAdjoint, ZeroForceAndTorqueSetSpreadsZeroForceAndTorque) {
   for (WallSpreading rule : {WallSpreading::adjoint, WallSpreading::mirror}) {
     std::vector<double> f;
     reference::spread_forces(g, X, F, f, rule);
-    const std::size_t N = g.nodes();
-    long double Ft[3] = {0, 0, 0}, Tt[3] = {0, 0, 0};
-    auto add = [&](Vec3 r, Vec3 q) {
-      Ft[0] += q.x, Ft[1] += q.y, Ft[2] += q.z;
-      const Vec3 t = cross(r, q);
-      Tt[0] += t.x, Tt[1] += t.y, Tt[2] += t.z;
-    };
-    for (int z = 0; z < g.nz; ++z)
-      for (int y = 0; y < g.ny; ++y)
-        for (int x = 0; x < g.nx; ++x) {
-          const std::size_t n = g.index(x, y, z);
-          add(Vec3{x + 0.5, y + 0.5, z + 0.5} - c, Vec3{f[n], f[N + n], f[2 * N + n]});
-        }
-    for (std::size_t m = 0; m < X.size(); ++m) {  // each marker's share on each wall
-      const ibm::MarkerWallForce w = ibm::marker_wall_force(X[m], F[m], g.ny, rule);
-      add(Vec3{X[m].x, static_cast<double>(g.ny), X[m].z} - c, w.top);
-      add(Vec3{X[m].x, 0.0, X[m].z} - c, w.bottom);
-    }
-    double fmax = 0, tmax = 0;
-    for (int a = 0; a < 3; ++a) {
-      fmax = std::max(fmax, std::fabs(static_cast<double>(Ft[a])));
-      tmax = std::max(tmax, std::fabs(static_cast<double>(Tt[a])));
-    }
+    const test::NetLoad net = test::net_force_and_torque(g, f, X, F, rule, ibm::DeltaKernel::cosine4, c);
+    const double fmax = net.force, tmax = net.torque;
     const bool adj = rule == WallSpreading::adjoint;
     std::printf("[ibm] zero-force, zero-torque set near the walls, %s rule: |net force| %.2e, |net torque| %.2e\n",
                 adj ? "adjoint" : "mirror", fmax, tmax);
