@@ -36,6 +36,7 @@ void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::St
     j.field("volume_fraction", N * V * u.a0 * u.a0 * u.a0 / static_cast<double>(u.grid.nodes()));
     j.field("membrane_stability_number", u.membrane_stability_number);
     j.field("coupling_number", u.coupling_number);
+    j.field("predicted_D_error_percent", predicted_D_error_percent(u.a0, s.tau0, s.collision, s.delta_kernel));
     if (!s.oscillatory()) j.field("predicted_D_swing_percent", predicted_steady_swing_percent(u.mesh_spacing, s.delta_kernel));
   } else {
     j.field("cells", 0);

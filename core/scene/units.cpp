@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "core/cells/cell_placement.hpp"
@@ -221,6 +222,16 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
     std::snprintf(note, sizeof note, "Sigma nu0 = K dt^2/(rho h dx^2); %s %.1f, the largest measured stable",
                   u.coupling_number <= kStableCouplingNumber ? "ok, <=" : "ABOVE", kStableCouplingNumber);
     row("coupling number", u.coupling_number, note);
+    {
+      const double e = predicted_D_error_percent(u.a0, s.tau0, s.collision, s.delta_kernel);
+      if (std::isfinite(e))
+        row("expected D error [%]", e,
+            "a capsule's D against small-deformation theory at this a0 (C = 10, Ca0 = 0.01; the accuracy map, "
+            "docs/stability.md)");
+      else
+        o << "  expected D error: not mapped for this fluid.collision and fluid.tau0 (the map has BGK at tau0 = 1; "
+             "docs/stability.md)\n";
+    }
     if (!s.oscillatory())
       row("predicted D swing [%]", predicted_steady_swing_percent(u.mesh_spacing, s.delta_kernel),
           s.delta_kernel == "peskin4"
@@ -244,6 +255,18 @@ std::string describe_units(const scene::Scene& s, const LatticeUnits& u) {
   }
   for (const auto& w : u.warnings) o << "  warning: " << w << "\n";
   return o.str();
+}
+
+double predicted_D_error_percent(int a0, double tau0, const std::string& collision, const std::string& delta_kernel) {
+  if (collision != "bgk" || tau0 != 1.0 || a0 <= 0) return std::numeric_limits<double>::quiet_NaN();
+  const double inv = 1.0 / a0;
+  if (delta_kernel == "peskin4") return 19.62 * 6.0 * inv;
+  static constexpr double kA0[] = {4, 6, 8}, kErr[] = {34.55, 24.10, 14.35};
+  if (a0 <= kA0[0]) return kErr[0] * kA0[0] * inv;
+  if (a0 >= kA0[2]) return kErr[2] * kA0[2] * inv;
+  const int k = a0 < kA0[1] ? 1 : 2;  // linear in 1/a0 between the bracketing runs
+  const double t = (inv - 1.0 / kA0[k - 1]) / (1.0 / kA0[k] - 1.0 / kA0[k - 1]);
+  return kErr[k - 1] + t * (kErr[k] - kErr[k - 1]);
 }
 
 double predicted_steady_swing_percent(double h, const std::string& delta_kernel) {

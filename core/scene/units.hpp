@@ -72,4 +72,13 @@ inline constexpr double kUnstableCouplingNumber = 10.9;
 // Percent.
 double predicted_steady_swing_percent(double mesh_spacing_dx, const std::string& delta_kernel = "cosine4");
 
+// The error of a capsule's Taylor D against small-deformation theory that the accuracy map
+// measured at this resolution (docs/stability.md, "A map of accuracy"; C = 10, Ca0 = 0.01,
+// level 3, BGK, tau0 = 1): +34.6%, +24.1%, +14.4% at a0 = 4, 6, 8 with the cosine kernel,
+// interpolated in 1/a0 between them and continued as 1/a0 (the immersed boundary's first-order
+// offset, docs/accuracy.md) outside; with Peskin's kernel +19.6% at a0 = 6, continued as 1/a0.
+// NaN where the map has no such run: another collision or tau0. Percent.
+double predicted_D_error_percent(int a0_nodes, double tau0, const std::string& collision,
+                                 const std::string& delta_kernel);
+
 }  // namespace rbc

@@ -254,4 +254,11 @@ TEST(Units, CouplingNumberWarnsWhereSigmaDoesNot) {
   EXPECT_NEAR(predicted_steady_swing_percent(three.mesh_spacing), 1.48, 0.01);
   EXPECT_DOUBLE_EQ(predicted_steady_swing_percent(0.1), 9.78);  // outside the measured range: nearest
   EXPECT_DOUBLE_EQ(predicted_steady_swing_percent(one.mesh_spacing, "peskin4"), 0.46);  // the key's run, same case
+  // The accuracy map's D error (docs/stability.md): the measured a0, 1/a0 beyond, none off the map.
+  EXPECT_DOUBLE_EQ(predicted_D_error_percent(6, 1.0, "bgk", "cosine4"), 24.10);
+  EXPECT_DOUBLE_EQ(predicted_D_error_percent(16, 1.0, "bgk", "cosine4"), 14.35 * 8 / 16);
+  EXPECT_NEAR(predicted_D_error_percent(7, 1.0, "bgk", "cosine4"), 24.10 + (14.35 - 24.10) * (1.0 / 7 - 1.0 / 6) / (1.0 / 8 - 1.0 / 6), 1e-12);
+  EXPECT_DOUBLE_EQ(predicted_D_error_percent(6, 1.0, "bgk", "peskin4"), 19.62);
+  EXPECT_TRUE(std::isnan(predicted_D_error_percent(8, 2.0, "bgk", "cosine4")));
+  EXPECT_TRUE(std::isnan(predicted_D_error_percent(8, 1.0, "trt", "cosine4")));
 }
