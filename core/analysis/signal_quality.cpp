@@ -94,7 +94,20 @@ PeriodicReading periodic_reading(const std::vector<double>& t, const std::vector
   if (t.size() < 8) return r;
   const double span = t.back() - t.front(), dt = span / static_cast<double>(t.size() - 1);
   r.period = dominant_period(t, x, 4 * dt, span / 1.5);
-  if (std::isfinite(r.period)) r.residual = periodic_fluctuation(t, x, 1.0 / r.period);
+  if (!std::isfinite(r.period)) return r;
+  r.residual = periodic_fluctuation(t, x, 1.0 / r.period);
+  std::vector<double> means;  // whole periods [end - (k+1) P, end - k P)
+  for (int k = 0; t.back() - (k + 1) * r.period >= t.front() - 0.5 * dt; ++k) {
+    const double hi = t.back() - k * r.period, lo = hi - r.period;
+    double s = 0;
+    int n = 0;
+    for (std::size_t j = 0; j < t.size(); ++j)
+      if (t[j] > lo && t[j] <= hi) s += x[j], ++n;
+    if (n > 0) means.push_back(s / n);
+  }
+  r.periods = static_cast<int>(means.size());
+  if (r.periods >= 2) r.period_means = steady_fluctuation(means);
+  else r.period_means = std::numeric_limits<double>::quiet_NaN();
   return r;
 }
 
@@ -120,7 +133,18 @@ QualityReport assess_quality(const std::vector<std::string>& names, const std::v
     if (!periodic) q.readings.emplace_back(names[c], p = periodic_reading(tt, xx));
     if (std::find(headline.begin(), headline.end(), names[c]) != headline.end() && v > kFluctuationWarning) {
       char b[400];
-      if (!periodic && p.residual <= kFluctuationWarning)  // a periodic state, not noise
+      // Means over whole periods are quoted only for a column the oscillation dominates (what its
+      // mean and harmonics leave is at most half their RMS): for white noise over n samples the
+      // residual is about sqrt(n/7), and averages over short "periods" of noise agree by chance.
+      if (!periodic && p.residual > kFluctuationWarning && p.residual <= 0.5 &&
+          p.period_means <= kFluctuationWarning)
+        std::snprintf(b, sizeof b,
+                      "%s fluctuates by %.1f%% of its mean over t >= %g (bound %.0f%%), with a period of %.3g strain "
+                      "units; its means over the %d whole periods differ by %.2f%%: quote the mean over whole "
+                      "periods (a tumbling or swinging cell; docs/stability.md, \"Quality\")",
+                      names[c].c_str(), 100 * v, t_from, 100 * kFluctuationWarning, p.period, p.periods,
+                      100 * p.period_means);
+      else if (!periodic && p.residual <= kFluctuationWarning)  // a periodic state, not noise
         std::snprintf(b, sizeof b,
                       "%s fluctuates by %.1f%% of its mean over t >= %g (bound %.0f%%), but periodically: period "
                       "%.3g strain units, %.1f%% left by its mean and three harmonics (a tumbling or swinging "

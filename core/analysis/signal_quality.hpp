@@ -26,9 +26,13 @@ double periodic_fluctuation(const std::vector<double>& t, const std::vector<doub
 double dominant_period(const std::vector<double>& t, const std::vector<double>& x, double p_min, double p_max);
 
 // A steady-shear column's periodic reading: the dominant period over the window (at least 1.5
-// cycles in it, at least 4 samples per period) and the periodic fluctuation at 1/period.
+// cycles in it, at least 4 samples per period), the periodic fluctuation at 1/period, and the
+// spread of the column's means over the whole periods in the window, counted back from its end
+// (sigma/|mean| of those means; NaN for fewer than 2 whole periods): what a mean over whole
+// periods, the value to quote for a tumbling cell, still varies by.
 struct PeriodicReading {
-  double period = 0, residual = 0;
+  double period = 0, residual = 0, period_means = 0;
+  int periods = 0;
 };
 PeriodicReading periodic_reading(const std::vector<double>& t, const std::vector<double>& x);
 

@@ -73,6 +73,9 @@ std::string summary_json(const scene::Scene& s, const LatticeUnits& u, const Run
       j.key("periodic_residual").begin_object();
       for (const auto& [name, p] : r.quality.readings) j.field(name.c_str(), p.residual);
       j.end_object();
+      j.key("period_means").begin_object();
+      for (const auto& [name, p] : r.quality.readings) j.field(name.c_str(), p.period_means);
+      j.end_object();
     }
     j.field("warnings", r.quality.warnings);
     j.end_object();

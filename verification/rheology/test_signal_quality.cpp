@@ -118,3 +118,25 @@ TEST(SignalQuality, WarnsThatATumblingSignalIsPeriodicAndNoiseIsNot) {
   ASSERT_EQ(b.warnings.size(), 1u);
   EXPECT_NE(b.warnings[0].find("has not settled to a steady state"), std::string::npos) << b.warnings[0];
 }
+
+// A tumbling-like column whose shape changes from one period to the next (a third harmonic that
+// comes and goes, as the paper's RBC does in steady shear) is not periodic enough for the
+// harmonics, but its means over whole periods agree: the warning says so and gives the spread.
+TEST(SignalQuality, MeansOverWholePeriodsOfAnIrregularTumble) {
+  std::vector<double> t;
+  for (int k = 0; k <= 600; ++k) t.push_back(30.0 + 0.05 * k);
+  std::vector<double> mu, one(t.size(), 1.0), d(t.size(), 0.02);
+  for (double s : t) {
+    const double w = 2 * M_PI * s / 9.32;
+    mu.push_back(0.0686 * (1 + 0.2 * std::cos(w) + 0.12 * std::sin(0.37 * w) * std::cos(5 * w)));
+  }
+  const std::vector<std::string> names = {"t", "gamma_dot", "wall_stress", "mu_sp", "taylor_D"};
+  const auto q = analysis::assess_quality(names, {t, one, one, mu, d}, false, 0, 30);
+  ASSERT_EQ(q.warnings.size(), 1u);
+  const analysis::PeriodicReading& p = q.readings[1].second;
+  EXPECT_NEAR(p.period, 9.32, 0.05);
+  EXPECT_GT(p.residual, 0.02);  // the changing fifth harmonic is not explained by three
+  EXPECT_EQ(p.periods, 3);      // 30 strain units hold 3 whole periods of 9.32
+  EXPECT_LT(p.period_means, 0.02);
+  EXPECT_NE(q.warnings[0].find("its means over the 3 whole periods differ by"), std::string::npos) << q.warnings[0];
+}
