@@ -2,7 +2,7 @@
 """Small-deformation SAOS theory of a dilute capsule suspension, and simulated runs beside it.
 
 usage: scripts/capsule_saos_theory.py [--ca0 X] [--lambda L] [--law neo-hookean|skalak] [--C C] [--f-in F ...]
-                                      [--runs DIR ...] [--rigid-ref DIR] [--csv OUT] [--exe PATH]
+                                      [--runs DIR ...] [--rigid-ref DIR] [--csv OUT] [--plot OUT.png] [--exe PATH]
 
 Without --runs: a table of the theory's [eta'] = eta'/(mu0 phi), [eta''] = eta''/(mu0 phi) and delta/pi
 against f_in (default: the slow relaxation frequency f_c1 = 1/(2 pi t1) times 2^-3 ... 2^4) for one
@@ -21,6 +21,8 @@ data/validation/capsule_saos.cases), the 'scaled' columns: [eta*] against the ce
 (|mu_sp|^amp e^{i delta_seen}/phi, or the plain value where the run has no delta_seen) divided by the
 reference run's bias |[eta*]|sim/|[eta*]|theory, which removes most of the immersed boundary's
 resolution bias of mu_sp/phi (docs/accuracy.md sec. 4, 7; it corrects the magnitude, not the times).
+--plot draws [eta'] and [eta''] against f_in: the theory's curves at the runs' Ca0 and lambda, the runs'
+'seen' values as points (docs/accuracy.md sec. 9).
 
 The formulas are those of core/analytic/capsule_saos.hpp (derivation, assumptions and citations there),
 duplicated here only to tabulate and plot beside the runs; the C++ header is the implementation the
@@ -96,6 +98,7 @@ def main():
     ap.add_argument("--runs", nargs="+", default=[])
     ap.add_argument("--rigid-ref", default=None)
     ap.add_argument("--csv", default=None)
+    ap.add_argument("--plot", default=None)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/release/apps/rbcrheo"))
     a = ap.parse_args()
     rows = []
@@ -151,6 +154,34 @@ def main():
             w.writeheader()
             w.writerows(rows)
         print(f"wrote {a.csv}")
+    if a.plot and a.runs and rows:
+        plot(rows, a.plot)
+
+
+def plot(rows, path):
+    """[eta'] and [eta''] against f_in: theory curves per (Ca0, lambda, law, C), the runs' 'seen' values."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    fs = [r["f_in"] for r in rows]
+    grid = [min(fs) / 3 * (9 * max(fs) / min(fs)) ** (i / 200) for i in range(201)]
+    for key in sorted({(r["Ca0"], r["lambda"], r["law"], r["C"]) for r in rows}):
+        eta = [theory(f, *key)[0] for f in grid]
+        tag = f"Ca0 = {key[0]:g}, lambda = {key[1]:g}"
+        ax.semilogx(grid, [e.real for e in eta], "k-", lw=1, label=f"theory [eta'] ({tag})")
+        ax.semilogx(grid, [-e.imag for e in eta], "k--", lw=1, label=f"theory [eta'']")
+        sel = [r for r in rows if (r["Ca0"], r["lambda"], r["law"], r["C"]) == key]
+        ax.semilogx([r["f_in"] for r in sel], [r["seen_eta_p"] for r in sel], "o", color="tab:blue", label="simulated [eta']")
+        ax.semilogx([r["f_in"] for r in sel], [r["seen_eta_pp"] for r in sel], "s", color="tab:red", label="simulated [eta'']")
+    ax.set_xlabel("f_in = f / gamma_dot0")
+    ax.set_ylabel("intrinsic viscosity  eta / (mu0 phi)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Dilute capsule in SAOS against small-deformation theory", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":

@@ -16,3 +16,11 @@ foreach(t PlanWritesOneArrayTaskPerCase TaskRunsResumesOrSkips TaskRequeuesNearT
                                          $<TARGET_FILE:rbcrheo> SweepScript.test${t})
   set_tests_properties(SweepScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
 endforeach()
+
+# scripts/rheology_cost.py (docs/accuracy.md sec. 10): errors against the capsule SAOS theory, cost per
+# unit strain and the Pareto front, on run directories whose answers are known by construction. Quick.
+foreach(t ExactRunHasNoError KnownErrors ParetoFront ScriptWritesCsvWithTheFront)
+  add_test(NAME RheologyCostScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rheology_cost_script.py
+                                                RheologyCost.test${t})
+  set_tests_properties(RheologyCostScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
+endforeach()
