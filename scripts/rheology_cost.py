@@ -27,7 +27,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from capsule_saos_theory import ROOT, read_run, theory  # noqa: E402
 from capsule_sweep import load_toml  # noqa: E402
 
-QUANTITIES = [("amp", "|mu_sp|^amp"), ("delta", "delta"), ("eta_p", "eta'"), ("eta_pp", "eta''")]
+QUANTITIES = [("amp", "amplitude"), ("delta", "delta"), ("eta_p", "eta'"), ("eta_pp", "eta''")]
 
 
 def run_row(d, exe):
@@ -79,11 +79,12 @@ def plot(rows, fronts, path):
     styles = {}
     for ax, (q, name) in zip(axes.flat, QUANTITIES):
         for r in rows:
-            key = (r["collision"], r["tau0"])
-            m = {("bgk", 1.0): "o", ("bgk", 2.0): "s", ("trt", 1.0): "^", ("trt", 2.0): "D"}.get(key, "x")
+            trt = r["collision"] == "trt"
+            lam = float(r["Lambda"]) if trt else None
+            m = ("^" if r["tau0"] < 1.5 else "D") if trt and lam > 1 else ("v" if trt else ("o" if r["tau0"] < 1.5 else "s"))
             c = {4: "tab:blue", 6: "tab:orange", 8: "tab:green", 12: "tab:red", 16: "tab:purple"}.get(r["a0_nodes"], "k")
-            lab = f"{'BGK' if key[0] == 'bgk' else 'TRT'} tau0={key[1]:g}"
-            ax.loglog(r["seconds_per_strain"], max(r[f"err_{q}"], 1e-5), m, color=c, mfc="none" if key[0] == "bgk" else c,
+            lab = (f"TRT L={lam:g}" if trt else "BGK") + f" tau0={r['tau0']:g}"
+            ax.loglog(r["seconds_per_strain"], max(r[f"err_{q}"], 1e-5), m, color=c, mfc=c if trt else "none",
                       label=None if lab in styles.get(q, set()) else lab)
             styles.setdefault(q, set()).add(lab)
             ax.annotate(str(r["a0_nodes"]), (r["seconds_per_strain"], max(r[f"err_{q}"], 1e-5)), fontsize=7,
@@ -91,7 +92,7 @@ def plot(rows, fronts, path):
         f = fronts[q]
         ax.loglog([rows[i]["seconds_per_strain"] for i in f], [max(rows[i][f"err_{q}"], 1e-5) for i in f], "k--", lw=1,
                   label="Pareto front")
-        ax.set_title(f"{name} against small-deformation theory")
+        ax.set_title(f"{'|mu_sp| amplitude' if q == 'amp' else name} against small-deformation theory")
         ax.set_ylabel("relative error")
         ax.grid(True, which="both", alpha=0.3)
     for ax in axes[1]:

@@ -86,9 +86,9 @@ class RheologyCost(unittest.TestCase):
                            capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         rows = {r["run"]: r for r in csv.DictReader(open(out))}
-        self.assertIn("|mu_sp|^amp", rows["cheap_bad"]["front"])
-        self.assertIn("|mu_sp|^amp", rows["dear_good"]["front"])
-        self.assertNotIn("|mu_sp|^amp", rows["dear_bad"]["front"])
+        self.assertIn("amplitude", rows["cheap_bad"]["front"])
+        self.assertIn("amplitude", rows["dear_good"]["front"])
+        self.assertNotIn("amplitude", rows["dear_bad"]["front"])
         self.assertIn("| TRT L=4.5 a0=8 tau0=2 |", p.stdout)
 
 
