@@ -115,6 +115,16 @@ LatticeUnits derive_units(const scene::Scene& s) {
       << " (docs/stability.md, \"Stability at tau0 > 1\"): lower fluid.tau0, raise cells.Ca0 or coarsen the mesh";
     u.warnings.push_back(w.str());
   }
+  const double Lambda_out = s.collision == "trt" ? s.Lambda : (s.tau0 - 0.5) * (s.tau0 - 0.5);
+  if (s.has_cells() && s.lambda != 1.0 && Lambda_out > kLargestMeasuredContrastLambda) {
+    std::ostringstream w;
+    w << "cells.lambda = " << s.lambda << " with Lambda = " << Lambda_out << " outside ("
+      << (s.collision == "trt" ? "fluid.Lambda" : "BGK: (fluid.tau0 - 1/2)^2") << ") above "
+      << kLargestMeasuredContrastLambda
+      << ": a capsule with a viscosity contrast then keeps only 7-18% of its SAOS phase lag (measured at"
+         " lambda = 5, a0 = 4; docs/accuracy.md sec. 9); BGK at fluid.tau0 = 1 or TRT at fluid.Lambda = 0.1875 keeps it";
+    u.warnings.push_back(w.str());
+  }
   if (u.sample_every < 1.0) {
     o << (s.oscillatory() ? "scene key shear.samples_per_period = " + std::to_string(s.samples_per_period)
                           : "scene key shear.sample_interval = " + std::to_string(s.sample_interval))

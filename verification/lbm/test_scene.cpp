@@ -262,3 +262,26 @@ TEST(Units, CouplingNumberWarnsWhereSigmaDoesNot) {
   EXPECT_TRUE(std::isnan(predicted_D_error_percent(8, 2.0, "bgk", "cosine4")));
   EXPECT_TRUE(std::isnan(predicted_D_error_percent(8, 1.0, "trt", "cosine4")));
 }
+
+// A viscosity contrast under a large outer Lambda loses its SAOS phase lag (docs/accuracy.md sec. 9):
+// the header warns for the measured bad cases (TRT 4.5, BGK at tau0 = 2: Lambda 2.25) and not for the
+// good ones (BGK at tau0 = 1: Lambda 0.25, TRT 3/16) nor without a contrast.
+TEST(Units, ViscosityContrastWarnsAtLargeLambda) {
+  auto warned = [](const std::string& fluid, double lambda) {
+    const LatticeUnits u = derive_units(
+        scene::load_scene_text("[domain]\na0_nodes = 4\n[fluid]\nRe = 0.0625\n" + fluid +
+                                   "\n[shear]\nmode = \"oscillatory\"\nf_in = 0.16\nt_end = 37.5\n[cells]\ncount = 1\n"
+                                   "shape = \"sphere\"\nmesh_level = 2\nkb = 0.0\nlaw = \"neo-hookean\"\nCa0 = 0.05\nlambda = " +
+                                   std::to_string(lambda) + "\n",
+                               "t"));
+    for (const auto& w : u.warnings)
+      if (w.find("viscosity contrast") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 4.5", 5.0));
+  EXPECT_TRUE(warned("tau0 = 1.0\ncollision = \"trt\"\nLambda = 4.5", 5.0));
+  EXPECT_TRUE(warned("tau0 = 2.0", 5.0));  // BGK: Lambda = 2.25
+  EXPECT_FALSE(warned("tau0 = 1.0", 5.0));  // BGK: Lambda = 0.25, the largest measured good
+  EXPECT_FALSE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 0.1875", 5.0));
+  EXPECT_FALSE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 4.5", 1.0));  // no contrast: sec. 9's lambda = 1 runs
+}
