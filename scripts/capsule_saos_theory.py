@@ -22,7 +22,7 @@ data/validation/capsule_saos.cases), the 'scaled' columns: [eta*] against the ce
 reference run's bias |[eta*]|sim/|[eta*]|theory, which removes most of the immersed boundary's
 resolution bias of mu_sp/phi (docs/accuracy.md sec. 4, 7; it corrects the magnitude, not the times).
 --plot draws [eta'] and [eta''] against f_in: the theory's curves at the runs' Ca0 and lambda, the runs'
-'seen' values as points (docs/accuracy.md sec. 9).
+'seen' values as points (docs/rheology-accuracy.md sec. 1).
 
 The formulas are those of core/analytic/capsule_saos.hpp (derivation, assumptions and citations there),
 duplicated here only to tabulate and plot beside the runs; the C++ header is the implementation the

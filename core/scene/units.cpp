@@ -122,7 +122,7 @@ LatticeUnits derive_units(const scene::Scene& s) {
       << (s.collision == "trt" ? "fluid.Lambda" : "BGK: (fluid.tau0 - 1/2)^2") << ") above "
       << kLargestMeasuredContrastLambda
       << ": a capsule with a viscosity contrast then keeps only 7-18% of its SAOS phase lag (measured at"
-         " lambda = 5, a0 = 4; docs/accuracy.md sec. 9); BGK at fluid.tau0 = 1 or TRT at fluid.Lambda = 0.1875 keeps it";
+         " lambda = 5, a0 = 4; docs/rheology-accuracy.md sec. 1); BGK at fluid.tau0 = 1 or TRT at fluid.Lambda = 0.1875 keeps it";
     u.warnings.push_back(w.str());
   }
   if (u.sample_every < 1.0) {

@@ -66,7 +66,7 @@ inline constexpr double kUnstableCouplingNumber = 10.9;
 // The outer fluid's magic parameter Lambda = (tau+ - 1/2)(tau- - 1/2) (BGK: (tau0 - 1/2)^2) above which
 // a capsule with a viscosity contrast loses its elastic response: at lambda = 5 the phase lag in SAOS
 // kept 83-113% of the theory's with Lambda = 3/16 and 0.25, and 7-18% with 2.25 and 4.5, whatever
-// tau0 (a0 = 4, f_in = 0.16; docs/accuracy.md sec. 9). Above it the run header warns.
+// tau0 (a0 = 4, f_in = 0.16; docs/rheology-accuracy.md sec. 1). Above it the run header warns.
 inline constexpr double kLargestMeasuredContrastLambda = 0.25;
 
 // The swing of Taylor's D in steady shear that a membrane mesh of spacing h [dx] gives with the

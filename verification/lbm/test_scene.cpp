@@ -263,7 +263,7 @@ TEST(Units, CouplingNumberWarnsWhereSigmaDoesNot) {
   EXPECT_TRUE(std::isnan(predicted_D_error_percent(8, 1.0, "trt", "cosine4")));
 }
 
-// A viscosity contrast under a large outer Lambda loses its SAOS phase lag (docs/accuracy.md sec. 9):
+// A viscosity contrast under a large outer Lambda loses its SAOS phase lag (docs/rheology-accuracy.md sec. 1):
 // the header warns for the measured bad cases (TRT 4.5, BGK at tau0 = 2: Lambda 2.25) and not for the
 // good ones (BGK at tau0 = 1: Lambda 0.25, TRT 3/16) nor without a contrast.
 TEST(Units, ViscosityContrastWarnsAtLargeLambda) {

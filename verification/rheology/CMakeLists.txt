@@ -17,7 +17,7 @@ foreach(t PlanWritesOneArrayTaskPerCase TaskRunsResumesOrSkips TaskRequeuesNearT
   set_tests_properties(SweepScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
 endforeach()
 
-# scripts/rheology_cost.py (docs/accuracy.md sec. 10): errors against the capsule SAOS theory, cost per
+# scripts/rheology_cost.py (docs/rheology-accuracy.md sec. 2): errors against the capsule SAOS theory, cost per
 # unit strain and the Pareto front, on run directories whose answers are known by construction. Quick.
 foreach(t ExactRunHasNoError KnownErrors ParetoFront ScriptWritesCsvWithTheFront)
   add_test(NAME RheologyCostScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rheology_cost_script.py

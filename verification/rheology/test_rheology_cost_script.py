@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""scripts/rheology_cost.py (docs/accuracy.md sec. 10): the errors of |mu_sp|^amp, delta, eta', eta''
+"""scripts/rheology_cost.py (docs/rheology-accuracy.md sec. 2): the errors of |mu_sp|^amp, delta, eta', eta''
 against the small-deformation theory, the cost per unit strain and the Pareto front, on run
 directories written here whose answers are known by construction (no solver run).
 
