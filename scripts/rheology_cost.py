@@ -43,7 +43,7 @@ def run_row(d, exe):
     t_end = float(sc["shear"]["t_end"])
     th = {"amp": abs(eta_th), "delta": cmath.phase(eta_th), "eta_p": eta_th.real, "eta_pp": -eta_th.imag}
     sim = {"amp": r["amp"], "delta": r["delta_seen"], "eta_p": seen.real, "eta_pp": -seen.imag}
-    row = {"run": r["run"], "collision": lat.get("collision", "bgk"), "Lambda": sc["fluid"].get("Lambda", ""),
+    row = {"run": r["run"], "Ca0": r["Ca0"], "lambda": r["lambda"], "collision": lat.get("collision", "bgk"), "Lambda": sc["fluid"].get("Lambda", ""),
            "a0_nodes": lat["a0_nodes"], "tau0": lat["tau0"], "mesh_level": sc["cells"].get("mesh_level", 4),
            "f_in": r["f_in"], "Re": r["Re"], "phi": r["phi"], "steps": j["steps"], "threads": j.get("threads", ""),
            "wall_seconds": j["wall_seconds"], "seconds_per_strain": j["wall_seconds"] / t_end}
@@ -98,7 +98,8 @@ def plot(rows, fronts, path):
     for ax in axes[1]:
         ax.set_xlabel("wall seconds per unit strain (one core)")
     axes[0, 0].legend(fontsize=7, title="numbers: a0", title_fontsize=7)
-    fig.suptitle("Dilute capsule in SAOS (Ca0 = 0.05, lambda = 1, f_in = 0.8): error against run time", fontsize=10)
+    cases = sorted({f"Ca0 = {r['Ca0']:g}, lambda = {r['lambda']:g}, f_in = {r['f_in']:g}" for r in rows})
+    fig.suptitle(f"Dilute capsule in SAOS ({'; '.join(cases)}): error against run time", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
