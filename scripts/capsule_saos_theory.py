@@ -70,6 +70,15 @@ def stokes_midgap_lag(Re, f_in, H):
     return cmath.phase(x / cmath.sinh(x)) if abs(x) > 0 else 0.0
 
 
+def write_rows(path, rows):
+    """rows (dicts with the same keys) as a CSV file, the keys as its header."""
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {path}")
+
+
 def read_run(d, exe):
     sc = load_toml(os.path.join(d, "scene.toml"))
     j = json.load(open(os.path.join(d, "summary.json")))
@@ -149,11 +158,7 @@ def main():
             for w in r["warnings"]:
                 print(f"{'':>22}warning: {w}")
     if a.csv and rows:
-        with open(a.csv, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-        print(f"wrote {a.csv}")
+        write_rows(a.csv, rows)
     if a.plot and a.runs and rows:
         plot(rows, a.plot)
 

@@ -17,14 +17,13 @@ more accurate for it; the front is printed, marked in the CSV and drawn in the p
 """
 import argparse
 import cmath
-import csv
 import json
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsule_saos_theory import ROOT, read_run, theory  # noqa: E402
+from capsule_saos_theory import ROOT, read_run, theory, write_rows  # noqa: E402
 from capsule_sweep import load_toml  # noqa: E402
 
 QUANTITIES = [("amp", "amplitude"), ("delta", "delta"), ("eta_p", "eta'"), ("eta_pp", "eta''")]
@@ -133,11 +132,7 @@ def main():
             print(f"{label(r):>28} {r['seconds_per_strain']:9.3g} {r['err_amp']:8.4f} {r['err_delta']:8.4f} "
                   f"{r['err_eta_p']:9.4f} {r['err_eta_pp']:10.4f}  {r['front']}")
     if a.csv:
-        with open(a.csv, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-        print(f"wrote {a.csv}")
+        write_rows(a.csv, rows)
     if a.plot:
         plot(rows, fronts, a.plot)
 

@@ -81,6 +81,33 @@ inline std::complex<double> capsule_intrinsic_viscosity(double W, double lambda,
   return 5.0 * (16 * k + s * (A1 + s * A2)) / (32 * k + s * (B1 + s * B2));
 }
 
+// The two terms of the code's stresslet (core/cells/stresslet.hpp, Pozrikidis form) at first order,
+// each as its share of [eta*]; membrane + contrast = capsule_intrinsic_viscosity. The membrane
+// velocity is v = d xi/dt plus a rigid rotation (which adds nothing to int (v n + n v) dA), and on the
+// sphere int sym(xi n) dA = a^3 (8 pi/15)(S + 3T) (radial part (8 pi/15) S, tangential (8 pi/5) T), so
+//   contrast: -mu0 (1 - lambda) int (v n + n v) dA = (16 pi/15)(lambda - 1) mu0 a^3 d(S + 3T)/dt,
+//   [eta*]_contrast = (2/5)(lambda - 1) s (S + 3T)   per unit E, s = iW,
+// and the membrane's load -int sym(r q) dA is the rest. S and T solve the header's ODE at s = iW.
+// D = Ca0 S/2 per unit gd0 (the shear plane's section of x.S.x): the shape's phasor beside them.
+struct CapsuleStressletSplit {
+  std::complex<double> membrane, contrast;  // [eta*] = [eta'] - i [eta''] of each term
+  std::complex<double> D_over_Ca0;          // Taylor deformation's phasor against gamma_dot, over Ca0
+};
+
+inline CapsuleStressletSplit capsule_stresslet_split(double W, double lambda, double k) {
+  using cd = std::complex<double>;
+  const double P = (2 * lambda + 3) * (19 * lambda + 16), F1 = 5 * (19 * lambda + 16), F2 = 0.5 * F1;
+  const cd s(0.0, W);
+  const cd a = P * s + 4 * k * (lambda + 4), b = -12 * (k * (lambda + 4) - (6 * lambda + 4));
+  const cd c = -2 * k * (7 * lambda + 8), d = P * s + 2 * ((26 * lambda + 24) + k * (21 * lambda + 24));
+  const cd det = a * d - b * c, S = (d * F1 - b * F2) / det, T = (a * F2 - c * F1) / det;
+  CapsuleStressletSplit r;
+  r.contrast = 0.4 * (lambda - 1) * s * (S + 3.0 * T);
+  r.membrane = capsule_intrinsic_viscosity(W, lambda, k) - r.contrast;
+  r.D_over_Ca0 = 0.5 * S;
+  return r;
+}
+
 // Relaxation times tau1 >= tau2 in units of mu0 a/Gs: the roots of D(s) = 32k (1 + s tau1)(1 + s tau2).
 inline void capsule_relaxation_times(double lambda, double k, double& tau1, double& tau2) {
   const double b1 = (52 * lambda + 48 + k * (46 * lambda + 64)) / (32 * k);

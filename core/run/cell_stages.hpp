@@ -39,6 +39,9 @@ class CellStages {
   // Observables at the current positions: needs the forces of the current positions
   // (spread_forces called first) and the velocity of the current time (the last advect's).
   virtual CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) = 0;
+  // mu_sp's membrane term alone (paper eq. stresslet without its (1 - lambda) viscosity-contrast
+  // term), at the state observe would see; mu_sp minus it is the contrast term.
+  virtual double membrane_mu_sp(FluidSolver& fluid, const WallSpeeds& walls) = 0;
   // The force the last spread_forces gave the walls directly (the adjoint wall rule,
   // core/ibm/wall_force.hpp); zero under the mirror rule.
   virtual WallExchange wall_force() const = 0;

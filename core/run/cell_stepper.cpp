@@ -36,6 +36,14 @@ CellObservables CellStepper::observe(FluidSolver& fluid, const WallSpeeds& walls
   return summarize(fluid, walls, settings_.observable_scales());
 }
 
+// The stresslet at lambda = 1 has no contrast term (core/cells/stresslet.hpp): the same summarize,
+// so both backends give it as they give mu_sp.
+double CellStepper::membrane_mu_sp(FluidSolver& fluid, const WallSpeeds& walls) {
+  cells::ObservableScales k = settings_.observable_scales();
+  k.lambda = 1.0;
+  return summarize(fluid, walls, k).mu_sp;
+}
+
 membrane::MembraneSnapshot CellStepper::membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) {
   return snapshot(fluid, walls, settings_.a0);
 }

@@ -27,6 +27,7 @@ class CellStepper : public CellStages {
   void advect(FluidSolver& fluid, const WallSpeeds& walls) final;
   bool update_viscosity(FluidSolver& fluid) final;
   CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) final;
+  double membrane_mu_sp(FluidSolver& fluid, const WallSpeeds& walls) final;
   membrane::MembraneSnapshot membrane_snapshot(FluidSolver& fluid, const WallSpeeds& walls) final;
   std::vector<double> force_field(FluidSolver& fluid) final { return spread_field(fluid); }
   // X, the positions of the last rebuild, the rebuild count, the force field last spread.

@@ -90,7 +90,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     r.resumed_from_step = st.n;
   } else {
     ts_file.emplace(ts_path, io::AppendFile::Mode::kCreate);
-    ts_file->write(timeseries_header(cells != nullptr));
+    ts_file->write(timeseries_header(cells != nullptr, s.stresslet_split));
     if (cells) cells->start(solver);  // velocity at t_0 for the first observables; viscosity field
   }
   std::ostream& ts = ts_file->stream();  // a failed write throws io::WriteError
@@ -129,10 +129,12 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     clock.lap(PhaseClock::kOutput);  // the previous step's bookkeeping, VTK and progress
     const bool sample = n >= 1 && static_cast<double>(n - n_pre) >= next_sample;
     CellObservables obs{};
+    double membrane_mu = 0;  // output.stresslet_split: mu_sp's membrane term
     if (cells) {  // immersed boundary: membrane forces of t_n onto the lattice (Guo forcing)
       cells->spread_forces(solver);
       clock.lap(PhaseClock::kForces);
       if (sample) obs = cells->observe(solver, shear.walls(static_cast<double>(n)));
+      if (sample && s.stresslet_split) membrane_mu = cells->membrane_mu_sp(solver, shear.walls(static_cast<double>(n)));
       clock.lap(PhaseClock::kObservables);
     }
     solver.step(shear.walls(n + 0.5));  // walls and momentum exchange act at mid-step
@@ -151,7 +153,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
         ts_file->flush();  // the rows so far stay for diagnosis; no summary.json is written
         throw std::runtime_error(instability_message(bad, t, n));
       }
-      write_timeseries_row(ts, t, gd, tw, cells ? &obs : nullptr);
+      write_timeseries_row(ts, t, gd, tw, cells ? &obs : nullptr, s.stresslet_split ? &membrane_mu : nullptr);
       t_s.push_back(t);
       gd_s.push_back(gd);
       tw_s.push_back(tw);

@@ -44,7 +44,10 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
     } else {
       p.left_out.push_back({"viscosity-field", "cells.lambda = 1"});
     }
-    p.run.push_back({"cell-observables", "stresslet -> mu_sp, N1, N2; equivalent ellipsoid; tensions"});
+    p.run.push_back({"cell-observables", s.stresslet_split
+                                             ? "stresslet -> mu_sp (and its membrane and contrast terms), N1, N2; "
+                                               "equivalent ellipsoid; tensions"
+                                             : "stresslet -> mu_sp, N1, N2; equivalent ellipsoid; tensions"});
     p.run.push_back({"wall-layer", "phi_y profile and cell-depleted layer over rows with t >= t_end/2 -> phi_y.csv"});
   }
   char b[96];

@@ -43,6 +43,7 @@ struct Scene {
   // [output]
   bool vtk = true;
   bool vtk_force = false;  // the spread force density in each .vti (24 B per node)
+  bool stresslet_split = false;  // timeseries.csv: mu_sp's membrane and viscosity-contrast terms
   double vtk_interval = 0, progress_seconds = 2;
   double checkpoint_interval = 0;  // strain between checkpoints; 0: none (core/run/checkpoint.hpp)
 

@@ -106,6 +106,9 @@ std::vector<KeySpec> build() {
       boolean("output", "vtk_force", &Scene::vtk_force, "false",
               "with cells: also the force density spread onto the lattice (Guo's F, lattice units) in each "
               "fields_N.vti, 24 B per node; with lambda != 1 the viscosity indicator I is always there"),
+      boolean("output", "stresslet_split", &Scene::stresslet_split, "false",
+              "with cells: timeseries.csv also gets mu_sp_membrane and mu_sp_contrast, the two terms of "
+              "mu_sp (paper eq. stresslet: the membranes' load, and the viscosity contrast's (1 - lambda) term)"),
       real("output", "vtk_interval", &Scene::vtk_interval, "strain", "0.0", 0, false, 1e7, false,
            "strain between VTK snapshots; 0 = final snapshot only"),
       real("output", "progress_seconds", &Scene::progress_seconds, "s", "2.0", 0, true, 3600, false,

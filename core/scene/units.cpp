@@ -153,6 +153,11 @@ LatticeUnits derive_units(const scene::Scene& s) {
       << s.t_end / 10000 << " (or 0: none)";
     throw InputError(o.str());
   }
+  if (s.stresslet_split && !s.has_cells()) {
+    o << "scene key output.stresslet_split = true: the scene has no cells (cells.count = 0, cells.phi = 0), so "
+         "mu_sp has no terms to split; allowed: false, or cells.count >= 1 or cells.phi > 0";
+    throw InputError(o.str());
+  }
   if (s.count > 1 || s.phi > 0) {
     // Several cells (docs/scenes.md, "Several cells"): the same placement the solvers use, so a
     // scene whose cells do not fit fails here, before anything is written.

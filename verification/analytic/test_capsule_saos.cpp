@@ -263,3 +263,31 @@ TEST(CapsuleSaos, TableOfTheValidationCases) {
     }
   }
 }
+
+// The stresslet's two terms (capsule_stresslet_split): at omega -> inf the membrane carries no load
+// and the viscous-contrast term is Oldroyd's eta_inf alone; at omega -> 0 (a capsule at rest in the
+// rotating frame) the membrane moves rigidly, the contrast term vanishes and the load is Einstein's
+// 5/2; at lambda = 1 there is no contrast term. The shape's phasor at omega -> 0 is the steady D.
+// The high-frequency limit checks the contrast term's coefficient (2/5)(lambda - 1) on its own.
+TEST(CapsuleSaos, StressletSplitLimits) {
+  for (const auto& law : kLaws)
+    for (double lam : {0.2, 1.0, 5.0, 20.0}) {
+      const double k = analytic::capsule_area_modulus(law.name, law.C);
+      const double einf = 5 * (lam - 1) / (2 * lam + 3);
+      const auto hi = analytic::capsule_stresslet_split(3e8, lam, k);
+      // remainders O(1/(W tau2)) with tau2 >= 0.0079 (as above): below 1e-6
+      EXPECT_NEAR(hi.contrast.real(), einf, 1e-6) << law.name << " C=" << law.C << " lambda=" << lam;
+      EXPECT_LT(std::abs(hi.membrane), 1e-6) << law.name << " C=" << law.C << " lambda=" << lam;
+      const auto lo = analytic::capsule_stresslet_split(0.0, lam, k);
+      EXPECT_EQ(std::abs(lo.contrast), 0.0);
+      EXPECT_NEAR(lo.membrane.real(), 2.5, 1e-13);  // the closed form's 5 (16k)/(32k): round-off
+      EXPECT_NEAR(lo.D_over_Ca0.real(), analytic::capsule_steady_taylor_D_over_Ca0(k), 1e-12);
+      for (double W : {0.01, 0.1, 1.0}) {
+        const auto r = analytic::capsule_stresslet_split(W, lam, k);
+        if (lam == 1.0) EXPECT_EQ(std::abs(r.contrast), 0.0);
+        // The shape lags the rate by less than a quarter period (a dissipative relaxation).
+        EXPECT_LT(std::arg(r.D_over_Ca0), 0.0);
+        EXPECT_GT(std::arg(r.D_over_Ca0), -M_PI / 2);
+      }
+    }
+}

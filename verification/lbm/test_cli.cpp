@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "core/io/crc32c.hpp"
 
@@ -369,6 +371,47 @@ TEST(Cli, ProvenanceInSummaryAndAnalyzeNotInTheData) {
   std::snprintf(crc, sizeof crc, "%08x", rbc::io::crc32c(slurp(a / "timeseries.csv")));
   EXPECT_NE(out.find("\"crc32c\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"" + std::string(crc) + "\""), std::string::npos) << crc << " in " << out;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// output.stresslet_split (docs/run-directory.md): two more columns, the stresslet's membrane and
+// viscosity-contrast terms, which add up to mu_sp (to the 12 digits written); the other columns are
+// those of the same run without it, byte for byte. At lambda = 1 the contrast term is 0 exactly;
+// a cell-free scene refuses the key (exit 2, naming it).
+TEST(Cli, StressletSplitAddsTwoColumnsThatSumToMuSp) {
+  const fs::path a = fs::temp_directory_path() / "rbcrheo_cli_split", b = fs::temp_directory_path() / "rbcrheo_cli_nosplit";
+  const std::string common = "run default --set shear.t_end=0.5 --set output.vtk=false --quiet --overwrite --out ";
+  std::string out;
+  ASSERT_EQ(run(common + a.string() + " --set output.stresslet_split=true", &out), 0) << out;
+  ASSERT_EQ(run(common + b.string(), &out), 0) << out;
+  std::ifstream sa(a / "timeseries.csv"), sb(b / "timeseries.csv");
+  std::string la, lb;
+  ASSERT_TRUE(std::getline(sa, la) && std::getline(sb, lb));
+  EXPECT_EQ(la, lb + ",mu_sp_membrane,mu_sp_contrast");
+  int rows = 0;
+  double largest_contrast = 0;
+  while (std::getline(sa, la) && std::getline(sb, lb)) {
+    ++rows;
+    std::vector<double> v;
+    std::stringstream row(la);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 13u) << la;
+    EXPECT_EQ(la.substr(0, lb.size() + 1), lb + ",") << "the split changed the run";
+    const double mu = v[3], membrane = v[11], contrast = v[12];
+    // each printed to 12 significant digits: 1e-11 of the largest of the three
+    EXPECT_NEAR(membrane + contrast, mu, 1e-11 * std::max({std::fabs(mu), std::fabs(membrane), std::fabs(contrast)}));
+    largest_contrast = std::max(largest_contrast, std::fabs(contrast));
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_GT(largest_contrast, 0.0);  // the default scene's lambda = 5
+  ASSERT_EQ(run(common + a.string() + " --set output.stresslet_split=true --set cells.lambda=1", &out), 0) << out;
+  std::ifstream s1(a / "timeseries.csv");
+  std::getline(s1, la);
+  while (std::getline(s1, la)) EXPECT_EQ(la.substr(la.rfind(',') + 1), "0") << la;
+  EXPECT_EQ(run(std::string("run ") + RBC_SOURCE_DIR + "/data/scenes/saos_cell_free.toml --set output.stresslet_split=true "
+                "--quiet --overwrite --out " + a.string(), &out), 2);
+  EXPECT_NE(out.find("output.stresslet_split"), std::string::npos) << out;
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -24,3 +24,11 @@ foreach(t ExactRunHasNoError KnownErrors ParetoFront ScriptWritesCsvWithTheFront
                                                 RheologyCost.test${t})
   set_tests_properties(RheologyCostScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
 endforeach()
+
+# scripts/stresslet_split.py (docs/rheology-accuracy.md sec. 1): the theory's split of [eta*] into the stresslet's
+# membrane and viscosity-contrast terms, and the phasors read from a run, on run directories known by construction. Quick.
+foreach(t TheorySplitAddsUpAndHasItsLimits RecoversKnownPhasors RunWithoutTheColumnsExitsTwo)
+  add_test(NAME StressletSplitScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_stresslet_split_script.py
+                                                  StressletSplit.test${t})
+  set_tests_properties(StressletSplitScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
+endforeach()
