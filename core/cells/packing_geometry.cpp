@@ -75,15 +75,14 @@ Vec3 PackingGeometry::wrapped(Vec3 c) const {
   return c;
 }
 
-template <class Leaf>
-bool PackingGeometry::for_nodes_near_walls(const PackedCell& a, double lo, double hi, Leaf&& leaf) const {
+template <class Far, class Leaf>
+bool PackingGeometry::walk_tree(Far&& far, Leaf&& leaf) const {
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const SphereNode& n = tree_.nodes[stack[--top]];
-    const double yc = a.c.y + a.s * apply(a.Q, n.c).y, r = a.s * n.r;
-    if (yc - r >= lo && yc + r <= hi) continue;
+    if (far(n)) continue;
     if (n.left >= 0) {
       stack[top++] = n.right;
       stack[top++] = n.left;
@@ -93,6 +92,14 @@ bool PackingGeometry::for_nodes_near_walls(const PackedCell& a, double lo, doubl
       if (!leaf(i)) return false;
   }
   return true;
+}
+
+template <class Leaf>
+bool PackingGeometry::for_nodes_near_walls(const PackedCell& a, double lo, double hi, Leaf&& leaf) const {
+  return walk_tree([&](const SphereNode& n) {
+    const double yc = a.c.y + a.s * apply(a.Q, n.c).y, r = a.s * n.r;
+    return yc - r >= lo && yc + r <= hi;
+  }, leaf);
 }
 
 bool PackingGeometry::wall_clear(const PackedCell& a) const {
@@ -141,21 +148,8 @@ bool PackingGeometry::offset_clear(Vec3 d, const PackedCell& a, const PackedCell
 }
 
 bool PackingGeometry::nodes_clear(const Mat& M, Vec3 u, double need, double k) const {
-  int stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const SphereNode& n = tree_.nodes[stack[--top]];
-    if (dist_.lookup(apply(M, n.c) + u) - k * n.r >= need + slack_) continue;
-    if (n.left >= 0) {
-      stack[top++] = n.right;
-      stack[top++] = n.left;
-      continue;
-    }
-    for (int i = n.begin; i < n.end; ++i)
-      if (dist_.lookup(apply(M, pts_[i]) + u) < need) return false;
-  }
-  return true;
+  return walk_tree([&](const SphereNode& n) { return dist_.lookup(apply(M, n.c) + u) - k * n.r >= need + slack_; },
+                   [&](int i) { return dist_.lookup(apply(M, pts_[i]) + u) >= need; });
 }
 
 void PackingGeometry::wall_overlap(const PackedCell& a, CellLoad& la, OverlapSum& sum) const {
@@ -193,21 +187,11 @@ void PackingGeometry::nodes_overlap(const PackedCell& a, const PackedCell& b, Ve
   const Mat M = scaled(mul_tn(b.Q, a.Q), k);
   const Vec3 u = (1.0 / b.s) * apply_transpose(b.Q, d);
   const double hard = gap_ / b.s + margin_, need = hard + buffer_ / b.s;
-  int stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const SphereNode& n = tree_.nodes[stack[--top]];
-    if (dist_.lookup(apply(M, n.c) + u) - k * n.r >= need + slack_) continue;
-    if (n.left >= 0) {
-      stack[top++] = n.right;
-      stack[top++] = n.left;
-      continue;
-    }
-    for (int i = n.begin; i < n.end; ++i) {
+  walk_tree([&](const SphereNode& n) { return dist_.lookup(apply(M, n.c) + u) - k * n.r >= need + slack_; },
+            [&](int i) {
       Vec3 grad;
       const double sd = dist_.lookup_gradient(apply(M, pts_[i]) + u, grad);
-      if (sd >= need) continue;
+      if (sd >= need) return true;
       const double v = b.s * (need - sd);  // [a0]
       sum.worst = std::max(sum.worst, b.s * (hard - sd));
       la.worst = std::max(la.worst, b.s * (hard - sd));
@@ -220,8 +204,8 @@ void PackingGeometry::nodes_overlap(const PackedCell& a, const PackedCell& b, Ve
       lb.F -= F;
       lb.T -= cross(rb, F);
       sum.energy += 0.5 * v * v;
-    }
-  }
+      return true;
+    });
 }
 
 }  // namespace rbc::cells

@@ -84,6 +84,11 @@ class PackingGeometry {
   // lo <= y <= hi; stops and returns false as soon as leaf returns false.
   template <class Leaf>
   bool for_nodes_near_walls(const PackedCell& a, double lo, double hi, Leaf&& leaf) const;
+  // Depth first through the sphere tree, left before right: a node for which far(node) is true is
+  // skipped with its subtree; leaf(i) is called for the nodes i of the leaves reached, and the walk
+  // stops and returns false as soon as it returns false.
+  template <class Far, class Leaf>
+  bool walk_tree(Far&& far, Leaf&& leaf) const;
   bool offset_clear(Vec3 d, const PackedCell& a, const PackedCell& b) const;
   bool nodes_clear(const std::array<double, 9>& M, Vec3 u, double need, double k) const;
   void nodes_overlap(const PackedCell& a, const PackedCell& b, Vec3 d, CellLoad& la, CellLoad& lb,
