@@ -19,9 +19,7 @@ using namespace rbc::d3q19;
 FastLbmSolver::FastLbmSolver(const Grid& g, double tau0)
     : HostFluidSolver(g, tau0), f_(Q * g.nodes()), f_next_(Q * g.nodes()),
       row_exchange_(2 * static_cast<std::size_t>(g.nz)) {
-  std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
-  const std::vector<double> feq = equilibrium_populations(g_, rho, u);
-  f_.assign(feq.begin(), feq.end());
+  fill_rest_populations(N_, f_.data());  // fluid at rest
 }
 
 void FastLbmSolver::set_populations(const std::vector<double>& f) {
@@ -30,6 +28,10 @@ void FastLbmSolver::set_populations(const std::vector<double>& f) {
   f_.assign(f.begin(), f.end());
 }
 void FastLbmSolver::get_populations(std::vector<double>& f) const { f.assign(f_.begin(), f_.end()); }
+void FastLbmSolver::set_rest_state() {
+  macroscopic_fresh_ = false;
+  fill_rest_populations(N_, f_.data());
+}
 
 // Software prefetch distance in rows: the upstream rows of the row two ahead are requested
 // while this one is streamed (19 read streams are more than the hardware prefetcher follows).

@@ -20,6 +20,7 @@ class FastLbmSolver final : public HostFluidSolver {
 
   void set_populations(const std::vector<double>& f) override;
   void get_populations(std::vector<double>& f) const override;
+  void set_rest_state() override;
 
   void step(const WallSpeeds& walls) override;
 

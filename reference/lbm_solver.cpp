@@ -11,10 +11,8 @@ namespace rbc::reference {
 
 using namespace rbc::d3q19;
 
-LbmSolver::LbmSolver(const Grid& g, double tau0) : HostFluidSolver(g, tau0) {
-  std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
-  f_ = equilibrium_populations(g_, rho, u);  // fluid at rest
-  f_next_.resize(f_.size());
+LbmSolver::LbmSolver(const Grid& g, double tau0) : HostFluidSolver(g, tau0), f_(Q * N_), f_next_(Q * N_) {
+  fill_rest_populations(N_, f_.data());  // fluid at rest
 }
 
 // ---- one step: walls, then stream and collide every node ------------------------------------
@@ -96,5 +94,9 @@ void LbmSolver::set_populations(const std::vector<double>& f) {
   f_ = f;
 }
 void LbmSolver::get_populations(std::vector<double>& f) const { f = f_; }
+void LbmSolver::set_rest_state() {
+  macroscopic_fresh_ = false;
+  fill_rest_populations(N_, f_.data());
+}
 
 }  // namespace rbc::reference

@@ -20,6 +20,7 @@ class LbmSolver final : public HostFluidSolver {
   std::string backend() const override { return "reference"; }
   void set_populations(const std::vector<double>& f) override;
   void get_populations(std::vector<double>& f) const override;
+  void set_rest_state() override;
   void step(const WallSpeeds& walls) override;
 
  private:

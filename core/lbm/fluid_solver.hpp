@@ -44,6 +44,10 @@ class FluidSolver {
   // State = post-collision populations f*, SoA (19*nodes()).
   virtual void set_populations(const std::vector<double>& f) = 0;
   virtual void get_populations(std::vector<double>& f) const = 0;
+  // The fluid at rest, rho = 1 (f* = the equilibrium at rest, w_i): the state set_populations of
+  // equilibrium_populations(rho = 1, u = 0) gives, which is what this default does; the host
+  // solvers fill their own array instead, with no temporary (docs/memory.md).
+  virtual void set_rest_state();
 
   // One time step: stream (walls moving at `walls`), then collide.
   virtual void step(const WallSpeeds& walls) = 0;
@@ -57,6 +61,10 @@ class FluidSolver {
 };
 
 // Equilibrium populations for given fields (host; used to initialise either backend).
+// f*_i = the equilibrium at rest (rho = 1, u = 0) at each of N nodes of an SoA array of 19 N:
+// the same bits as equilibrium_populations with rho = 1 and u = 0.
+void fill_rest_populations(std::size_t N, double* f);
+
 std::vector<double> equilibrium_populations(const Grid& g, const std::vector<double>& rho,
                                             const std::vector<double>& u);
 

@@ -6,11 +6,11 @@
 //   fluid solver (reference/lbm_solver.hpp, cpu/fast_lbm_solver.hpp; the settings' arrays in
 //   core/lbm/host_fluid_solver.hpp)
 //     f_, f_next_                 2 x 19 doubles per node (304 B/node), the whole run
-//     set-up temporaries          rho, u (32 B/node); cpu also the equilibrium it copies (152 B/node)
+//     set-up                      none: f_ is filled with the rest state in place (fill_rest_populations)
 //     F_ (cells)                  24 B/node, the spread force field the collision reads
 //     rho_, u_ (cells)            32 B/node, the moments the step writes for the node update
 //     tau_ (cells, lambda != 1)   8 B/node
-//   run::initialise_at_rest       rho, u and the equilibrium populations: 184 B/node, once
+//   run::initialise_at_rest       none: FluidSolver::set_rest_state fills f_ in place
 //   cell stages (reference/cell_system.hpp)
 //     rho_, u_, field_            32 + 24 B/node; tau_ 8 B/node (lambda != 1)
 //     X_, X_at_indicator_, x_a0_, f_, F_   5 x 24 B per membrane node
@@ -174,8 +174,8 @@ MemoryEstimate host_memory_estimate(const MemoryCounts& c, const std::string& ba
   }
   const double fluid = 2 * populations;                         // f_, f_next_
   const double indicator = cells ? 8 + 1 : 0;                   // I_, mark_
-  Phase setup{"solver set-up", N * (fluid + moments + (fast ? populations : 0)), 0, kProgramBytes};
-  Phase init{"initial state", N * (fluid + indicator + moments + populations), 0, kProgramBytes + mesh};
+  Phase setup{"solver set-up", N * fluid, 0, kProgramBytes};
+  Phase init{"initial state", N * (fluid + indicator), 0, kProgramBytes + mesh};
   if (cells) init.cells = 2 * 24 * M;  // X_, X_at_indicator_
   Phase loop{"time loop", 0, 0, kProgramBytes + mesh + 2 * kFileBuffer};
   double per_node = fluid + (c.velocity_profile ? moments : 0);

@@ -63,7 +63,7 @@ MemoryEstimate host_memory_estimate(const scene::Scene& s, const LatticeUnits& u
 MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading, int population_bytes = 8);
 MemoryEstimate device_memory_estimate(const scene::Scene& s, const LatticeUnits& u, int population_bytes = 8);
 
-// "488.0 B x 262,144 lattice nodes + 7.0 MB once, peak at the solver set-up": the figures of an
+// "336.0 B x 262,144 lattice nodes + 9.1 MB once, peak at the time loop": the figures of an
 // estimate, for `rbcrheo info`, the run header and the refusal.
 std::string describe_estimate(const MemoryEstimate& e, const MemoryCounts& c);
 // "domain.a0_nodes = 16, the box domain.Lx x H x Lz = 40 x 40 x 40 a0, ...": the keys the need

@@ -31,11 +31,7 @@ namespace rbc::run {
 
 namespace fs = std::filesystem;
 
-void initialise_at_rest(FluidSolver& solver) {
-  const Grid& g = solver.grid();
-  std::vector<double> rho(g.nodes(), 1.0), u(3 * g.nodes(), 0.0);
-  solver.set_populations(equilibrium_populations(g, rho, u));
-}
+void initialise_at_rest(FluidSolver& solver) { solver.set_rest_state(); }
 
 RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& solver, const RunOptions& opt,
                     CellStages* cells) {

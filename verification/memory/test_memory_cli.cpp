@@ -92,11 +92,12 @@ double info_host_bytes(const std::string& scene, const std::string& backend) {
   return 1e9 * std::strtod(c.out.c_str() + at + 17, nullptr);
 }
 
-// 262,144,000 lattice nodes at a0 = 16: 128 GB on the fast CPU solver (488 B/node at its set-up).
+// 262,144,000 lattice nodes at a0 = 16: 88 GB on the fast CPU solver (336 B/node: f*, f*_next and
+// the oscillatory run's velocity profile, in the time loop).
 const char* kHuge = "name = \"huge\"\n[domain]\na0_nodes = 16\nH = 40.0\nLx = 40.0\nLz = 40.0\n[output]\nvtk = false\n";
 
 // The three scenes of the peak test, a handful of steps each (docs/memory.md, "Measured"):
-// cell-free 64^3 (its peak: the solver set-up); one capsule at a0 = 8 with the final VTK snapshot
+// cell-free 64^3 (its peak: the time loop, f* and f*_next); one capsule at a0 = 8 with the final VTK snapshot
 // (the time loop with the snapshot's copies); 100 RBCs at mesh level 2 with time-series rows (the
 // time loop with the membrane arrays and the observables).
 const char* kCellFree = "name = \"free\"\n[domain]\na0_nodes = 8\nH = 8.0\nLx = 8.0\nLz = 8.0\n[shear]\nt_end = 0.002\n"
@@ -140,7 +141,7 @@ TEST(MemoryCli, TooLargeSceneIsRefusedUnderUlimitBeforeAllocating) {
   const fs::path out = d / "out";
   const Child c = run_child(under_ulimit(4e9, {"run", (d / "huge.toml").string(), "--out", out.string()}));
   EXPECT_EQ(c.rc, 2) << c.out;
-  for (const char* k : {"rbcrheo: error: not enough memory", "127.93 GB of host memory", "--backend cpu",
+  for (const char* k : {"rbcrheo: error: not enough memory", "88.09 GB of host memory", "--backend cpu",
                         "RLIMIT_AS (ulimit -v)", "domain.a0_nodes = 16", "domain.Lx x H x Lz = 40 x 40 x 40 a0",
                         "cells.count = 0", "cells.phi = 0", "allowed:"})
     EXPECT_NE(c.out.find(k), std::string::npos) << k << " in " << c.out;

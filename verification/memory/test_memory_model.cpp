@@ -34,19 +34,27 @@ MemoryCounts with_cells(double nodes, bool contrast) {
 
 constexpr double kN = 1e6;  // lattice nodes of the counts above
 
+const memory::MemoryPhase& phase(const memory::MemoryEstimate& e, const std::string& name) {
+  for (const auto& p : e.phases)
+    if (p.name == name) return p;
+  throw std::runtime_error("no phase " + name);
+}
+
 }  // namespace
 
-// Cell-free: the fast CPU solver's set-up holds f*, f*_next, rho, u and the equilibrium it copies
-// (19 + 19 + 4 + 19 doubles = 488 B); the reference's holds 42 doubles (336 B) and reaches
-// 488 B at the initial state (run::initialise_at_rest: 304 + 184); the GPU's host 336 B
-// (rho, u, the equilibrium, its storage copy). Counted by hand from the arrays, exactly.
+// Cell-free: both CPU solvers hold f* and f*_next (2 x 19 doubles = 304 B) in every phase, the
+// rest state filled in place (fill_rest_populations), so the time loop with its two file buffers
+// is the peak; the GPU's host 336 B (rho, u, the equilibrium, its storage copy). Counted by hand
+// from the arrays, exactly.
 TEST(MemoryModel, CellFreeBytesPerNodeAreTheArraysOfEachBackend) {
+  for (const char* backend : {"cpu", "reference"}) {
+    const auto e = memory::host_memory_estimate(lattice(kN), backend);
+    EXPECT_DOUBLE_EQ(e.per_node, 2 * 19 * 8.0) << backend;
+    EXPECT_EQ(e.phase, "time loop") << backend;
+    EXPECT_DOUBLE_EQ(phase(e, "solver set-up").per_node, 2 * 19 * 8.0) << backend;
+    EXPECT_DOUBLE_EQ(phase(e, "initial state").per_node, 2 * 19 * 8.0) << backend;
+  }
   const auto cpu = memory::host_memory_estimate(lattice(kN), "cpu");
-  EXPECT_DOUBLE_EQ(cpu.per_node, (19 + 19 + 4 + 19) * 8.0);
-  EXPECT_EQ(cpu.phase, "solver set-up");
-  const auto ref = memory::host_memory_estimate(lattice(kN), "reference");
-  EXPECT_DOUBLE_EQ(ref.per_node, (2 * 19 + 4 + 19) * 8.0);
-  EXPECT_EQ(ref.phase, "initial state");
   const auto gpu = memory::host_memory_estimate(lattice(kN), "gpu");
   EXPECT_DOUBLE_EQ(gpu.per_node, (4 + 19 + 19) * 8.0);
   EXPECT_DOUBLE_EQ(cpu.total, cpu.per_node * kN + cpu.fixed);
@@ -54,26 +62,18 @@ TEST(MemoryModel, CellFreeBytesPerNodeAreTheArraysOfEachBackend) {
   EXPECT_LE(cpu.program, cpu.fixed);
 }
 
-namespace {
-const memory::MemoryPhase& phase(const memory::MemoryEstimate& e, const std::string& name) {
-  for (const auto& p : e.phases)
-    if (p.name == name) return p;
-  throw std::runtime_error("no phase " + name);
-}
-}  // namespace
-
 // With cells the time loop holds per node: the solver's F, rho, u (56 B) and the cell stages' rho,
 // u, field (56 B), the indicator (9 B) and the spreading (gather 8 B; scatter 25 B), and with
 // lambda != 1 the two tau fields (16 B): 304 + 112 + 9 + 8 + 16 = 449 B (cpu), 466 B (reference).
-// Few membrane nodes: the initial state (304 + 9 + 184 = 497 B) is the peak.
+// The initial state holds f*, f*_next and the indicator (304 + 9 B): the time loop is the peak.
 TEST(MemoryModel, CellsAddTheirFieldsInTheTimeLoop) {
   for (const char* backend : {"cpu", "reference"}) {
     const double spreading = std::string(backend) == "cpu" ? 8 : 25;
     const auto contrast = memory::host_memory_estimate(with_cells(kN, true), backend);
     EXPECT_DOUBLE_EQ(phase(contrast, "time loop").per_node, 304 + 112 + 9 + spreading + 16) << backend;
-    EXPECT_DOUBLE_EQ(phase(contrast, "initial state").per_node, 304 + 9 + 184) << backend;
-    EXPECT_EQ(contrast.phase, "initial state") << backend;
-    EXPECT_DOUBLE_EQ(contrast.per_node, 304 + 9 + 184) << backend;
+    EXPECT_DOUBLE_EQ(phase(contrast, "initial state").per_node, 304 + 9) << backend;
+    EXPECT_EQ(contrast.phase, "time loop") << backend;
+    EXPECT_DOUBLE_EQ(contrast.per_node, 304 + 112 + 9 + spreading + 16) << backend;
     const auto uniform = memory::host_memory_estimate(with_cells(kN, false), backend);
     EXPECT_DOUBLE_EQ(phase(uniform, "time loop").per_node, 304 + 112 + 9 + spreading) << backend;
   }
