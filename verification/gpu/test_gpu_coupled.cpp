@@ -170,6 +170,13 @@ TEST(GpuCoupled, RbcSaosSceneWithTrtTimeSeriesAgree) {
   compare_runs(kRbc, "rbc_saos_trt", kRbcLong + std::vector<std::string>{"fluid.collision=trt"});
 }
 
+// output.stresslet_split: the membrane term of mu_sp comes from the same summarize at lambda = 1
+// (CellStepper::membrane_mu_sp), so its two columns agree as mu_sp does.
+TEST(GpuCoupled, RbcSaosSceneWithStressletSplitTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  compare_runs(kRbc, "rbc_saos_split", kRbcLong + std::vector<std::string>{"output.stresslet_split=true"});
+}
+
 // Peskin's 4-point kernel (cells.delta_kernel = "peskin4", core/ibm/delta_kernel.hpp): the same
 // weights on both backends, in interpolation, node update, every spreading and the wall forces.
 TEST(GpuCoupled, RbcSaosSceneWithPeskinKernelTimeSeriesAgree) {
