@@ -92,3 +92,30 @@ TEST(FastCpu, NamesItsBackend) {
   EXPECT_EQ(fast.backend(), "cpu");
   EXPECT_EQ(ref.backend(), "reference");
 }
+
+// The rest state each host solver fills in place (fill_rest_populations, FluidSolver::set_rest_state)
+// is the equilibrium_populations(rho = 1, u = 0) it replaced, bit for bit: after construction and
+// after set_rest_state on a solver that has stepped away from it.
+TEST(FastCpu, RestStateInPlaceIsTheEquilibriumAtRest) {
+  const Grid g{5, 6, 7};
+  std::vector<double> rho(g.nodes(), 1.0), u(3 * g.nodes(), 0.0);
+  const std::vector<double> expected = equilibrium_populations(g, rho, u);
+  cpu::FastLbmSolver fast(g, 0.9);
+  reference::LbmSolver ref(g, 0.9);
+  for (FluidSolver* s : {static_cast<FluidSolver*>(&fast), static_cast<FluidSolver*>(&ref)}) {
+    std::vector<double> f;
+    s->get_populations(f);
+    EXPECT_EQ(std::memcmp(f.data(), expected.data(), f.size() * sizeof(double)), 0) << s->backend() << ", constructed";
+    s->set_populations(test::random_state(g, 3));
+    s->step({0.01, -0.01});
+    s->set_rest_state();
+    s->get_populations(f);
+    ASSERT_EQ(f.size(), expected.size());
+    EXPECT_EQ(std::memcmp(f.data(), expected.data(), f.size() * sizeof(double)), 0) << s->backend() << ", reset";
+    // and the moments are those of the new state, not the stepped one's (19 weights summed: round-off)
+    std::vector<double> r, v;
+    s->macroscopic(r, v);
+    for (double x : r) ASSERT_NEAR(x, 1.0, 1e-15) << s->backend();
+    for (double x : v) ASSERT_NEAR(x, 0.0, 1e-15) << s->backend();
+  }
+}
