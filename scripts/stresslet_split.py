@@ -26,6 +26,8 @@ import math
 import os
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from capsule_saos_theory import ROOT, area_modulus, read_run, theory, write_rows  # noqa: E402
 
@@ -57,37 +59,13 @@ def read_columns(path, names):
 
 def fundamental(t, x, f, t_from):
     """Least-squares c0 + Re(Z e^{2 pi i f t}) over t >= t_from: Z."""
-    sel = [(ti, xi) for ti, xi in zip(t, x) if ti >= t_from]
-    n = len(sel)
-    if n < 8:
-        raise RuntimeError(f"{n} rows in the analysis window; need at least 8")
-    # normal equations of [1, cos, sin]
-    w = 2 * math.pi * f
-    m = [[0.0] * 3 for _ in range(3)]
-    r = [0.0] * 3
-    for ti, xi in sel:
-        v = (1.0, math.cos(w * ti), math.sin(w * ti))
-        for i in range(3):
-            r[i] += v[i] * xi
-            for j in range(3):
-                m[i][j] += v[i] * v[j]
-    c = solve3(m, r)
-    return complex(c[1], -c[2])  # x = c0 + c1 cos + c2 sin = c0 + Re((c1 - i c2) e^{i w t})
-
-
-def solve3(m, r):
-    a = [row[:] + [ri] for row, ri in zip(m, r)]
-    for i in range(3):
-        p = max(range(i, 3), key=lambda k: abs(a[k][i]))
-        a[i], a[p] = a[p], a[i]
-        for k in range(i + 1, 3):
-            q = a[k][i] / a[i][i]
-            for j in range(i, 4):
-                a[k][j] -= q * a[i][j]
-    x = [0.0] * 3
-    for i in (2, 1, 0):
-        x[i] = (a[i][3] - sum(a[i][j] * x[j] for j in range(i + 1, 3))) / a[i][i]
-    return x
+    t, x = np.asarray(t), np.asarray(x)
+    sel = t >= t_from
+    if sel.sum() < 8:
+        raise RuntimeError(f"{sel.sum()} rows in the analysis window; need at least 8")
+    w = 2 * math.pi * f * t[sel]
+    (_, c1, c2), *_ = np.linalg.lstsq(np.column_stack([np.ones_like(w), np.cos(w), np.sin(w)]), x[sel], rcond=None)
+    return complex(c1, -c2)  # x = c0 + c1 cos + c2 sin = c0 + Re((c1 - i c2) e^{i w t})
 
 
 def run_split(d, exe):

@@ -60,11 +60,11 @@ class FluidSolver {
   virtual void expect_macroscopic_every_step(bool) {}
 };
 
-// Equilibrium populations for given fields (host; used to initialise either backend).
 // f*_i = the equilibrium at rest (rho = 1, u = 0) at each of N nodes of an SoA array of 19 N:
 // the same bits as equilibrium_populations with rho = 1 and u = 0.
 void fill_rest_populations(std::size_t N, double* f);
 
+// Equilibrium populations for given fields (host; used to initialise either backend).
 std::vector<double> equilibrium_populations(const Grid& g, const std::vector<double>& rho,
                                             const std::vector<double>& u);
 
