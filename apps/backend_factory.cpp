@@ -50,7 +50,15 @@ std::vector<memory::MemoryLimit> device_memory_limits(const std::string& backend
   return out;
 }
 
-std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0) {
+void check_backend_keys(const scene::Scene& s, const std::string& backend) {
+  if (s.precision != "fp64" && backend != "gpu")
+    throw InputError("scene key gpu.precision = \"" + s.precision + "\": only --backend gpu stores the populations in " +
+                     "FP32; --backend " + backend + " stores FP64 (allowed with " + backend +
+                     ": \"fp64\"; docs/gpu.md, FP32 storage)");
+}
+
+std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0,
+                                               const std::string& precision) {
   if (backend == "reference") return std::make_unique<reference::LbmSolver>(g, tau0);
   if (backend == "cpu") {  // derived from the reference, the same bits (docs/performance.md)
 #ifdef RBC_HAVE_FAST_CPU
@@ -62,7 +70,7 @@ std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const
   if (backend == "gpu") {
 #ifdef RBC_HAVE_CUDA
     run::set_device_description(gpu::device_description());  // summary.json's provenance
-    return gpu::make_lbm_solver(g, tau0);
+    return gpu::make_lbm_solver(g, tau0, precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
 #else
     throw InputError("--backend gpu: this build has no CUDA backend (configure with a CUDA compiler); allowed: cpu, reference");
 #endif

@@ -24,7 +24,12 @@ std::string host_loops(const std::string& backend, bool estimate_only = false);
 // Throws as make_fluid_solver when there is no device.
 std::vector<memory::MemoryLimit> device_memory_limits(const std::string& backend);
 
-std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0);
+// The scene keys only some backends take: gpu.precision = "fp32" needs --backend gpu (InputError).
+void check_backend_keys(const scene::Scene& s, const std::string& backend);
+
+// precision: gpu.precision ("fp64" or "fp32"; the host backends store FP64, check_backend_keys).
+std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0,
+                                               const std::string& precision = "fp64");
 // The cell stages of a scene with cells on that backend (call after make_fluid_solver, which
 // rejects an unknown or unavailable backend).
 std::unique_ptr<run::CellStages> make_cell_stages(const std::string& backend, const scene::Scene& s,

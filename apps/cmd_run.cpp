@@ -61,6 +61,7 @@ int execute(const scene::Scene& s, const RunArgs& a, bool resume) {
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + ": allowed 1 or more (0 = all cores)");
   const auto u = derive_units(s);
   const std::string loops = host_loops(a.backend);  // an unknown backend: exit 2 here
+  check_backend_keys(s, a.backend);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const int threads = omp_get_max_threads();
   // Memory before anything is allocated or written (docs/memory.md): refused (exit 2) or warned.
@@ -75,7 +76,7 @@ int execute(const scene::Scene& s, const RunArgs& a, bool resume) {
   std::unique_ptr<run::CellStages> cells;
   run::RunResult r;
   try {
-    solver = make_fluid_solver(a.backend, u.grid, u.tau0);
+    solver = make_fluid_solver(a.backend, u.grid, u.tau0, s.precision);
     if (s.has_cells()) cells = make_cell_stages(a.backend, s, u);
     run::initialise_at_rest(*solver);
     if (!resume) run::claim_run_directory(opt.out_dir, a.overwrite);

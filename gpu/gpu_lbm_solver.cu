@@ -55,14 +55,16 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
 
   void set_populations(const std::vector<double>& f) override {
     if (f.size() != d3q19::Q * N_) throw std::invalid_argument("population array size != 19*nodes");
-    std::vector<S> s(f.begin(), f.end());
+    std::vector<S> s(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) s[k] = lbm::stored_population<S>(f[k], static_cast<int>(k / N_));
     f_.upload(s);
     u_fresh_ = false;
   }
   void get_populations(std::vector<double>& f) const override {
     std::vector<S> s;
     f_.download(s);
-    f.assign(s.begin(), s.end());
+    f.resize(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) f[k] = lbm::loaded_population(s[k], static_cast<int>(k / N_));
   }
 
   void step(const WallSpeeds& w) override {

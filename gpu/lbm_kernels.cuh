@@ -1,13 +1,15 @@
 #pragma once
 // CUDA kernels of the fluid stages. One thread per node, x fastest (coalesced SoA rows).
 // They call the same core/ functions as reference/lbm_solver.cpp; only loops and layout
-// differ. S is the storage type (double, or float for the FP32-storage variant).
+// differ. S is the storage type (double, or float for the FP32-storage variant; the stored value
+// is core/lbm/population_storage.hpp's).
 #include <cuda_runtime.h>
 
 #include "core/lbm/collision.hpp"
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/grid.hpp"
 #include "core/lbm/moving_wall.hpp"
+#include "core/lbm/population_storage.hpp"
 #include "core/vec3.hpp"
 
 namespace rbc::gpu {
@@ -42,12 +44,12 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
     const int ys = y - c(i, 1);
     if (ys < 0 || ys >= ny) {
       const double uw = ys >= ny ? p.uw_top : p.uw_bottom;
-      f[i] = lbm::bounce_back_moving(i, static_cast<double>(f_old[opp(i) * N + n]), 0.0, 0.0, uw);
+      f[i] = lbm::bounce_back_moving(i, lbm::loaded_population(f_old[opp(i) * N + n], opp(i)), 0.0, 0.0, uw);
     } else {
       int xs = x - c(i, 0), zs = z - c(i, 2);
       xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
       zs = zs < 0 ? zs + nz : (zs >= nz ? zs - nz : zs);
-      f[i] = static_cast<double>(f_old[i * N + p.g.index(xs, ys, zs)]);
+      f[i] = lbm::loaded_population(f_old[i * N + p.g.index(xs, ys, zs)], i);
     }
   }
   if (y == 0 || y == ny - 1) {  // momentum exchange of this node's wall links
@@ -55,7 +57,7 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
     const double uw = dir > 0 ? p.uw_top : p.uw_bottom;
     double fp[Q];
     RBC_UNROLL
-    for (int j = 0; j < Q; ++j) fp[j] = c(j, 1) == dir ? static_cast<double>(f_old[j * N + n]) : 0.0;  // toward the wall
+    for (int j = 0; j < Q; ++j) fp[j] = c(j, 1) == dir ? lbm::loaded_population(f_old[j * N + n], j) : 0.0;  // toward the wall
     const lbm::Momentum m = lbm::wall_link_momentum(fp, dir, 0.0, 0.0, uw);
     const std::size_t M = 2 * static_cast<std::size_t>(nz) * nx;
     const std::size_t r = (2 * static_cast<std::size_t>(z) + (dir > 0 ? 0 : 1)) * nx + x;
@@ -71,12 +73,12 @@ __global__ void __launch_bounds__(128) stream_collide(const S* __restrict__ f_ol
     lbm::collide<false, kTrt, double>(f, tau, p.Lambda, 0.0, 0.0, 0.0);
   }
   RBC_UNROLL
-  for (int i = 0; i < Q; ++i) f_new[i * N + n] = static_cast<S>(f[i]);
+  for (int i = 0; i < Q; ++i) f_new[i * N + n] = lbm::stored_population<S>(f[i], i);
   if (kMacro) {
     const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
     double fs[Q];
     RBC_UNROLL
-    for (int i = 0; i < Q; ++i) fs[i] = static_cast<double>(static_cast<S>(f[i]));
+    for (int i = 0; i < Q; ++i) fs[i] = lbm::loaded_population(lbm::stored_population<S>(f[i], i), i);
     const auto m = lbm::moments_post_collision<double>(fs, Fx, Fy, Fz);
     p.u[n] = Vec3{m.ux, m.uy, m.uz};
   }
@@ -110,7 +112,7 @@ __global__ void macroscopic(const S* __restrict__ f, StepParams p, double* __res
   if (n >= N) return;
   double fl[d3q19::Q];
   RBC_UNROLL
-  for (int i = 0; i < d3q19::Q; ++i) fl[i] = static_cast<double>(f[i * N + n]);
+  for (int i = 0; i < d3q19::Q; ++i) fl[i] = lbm::loaded_population(f[i * N + n], i);
   const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
   const auto m = lbm::moments_post_collision<double>(fl, Fx, Fy, Fz);
   if (packed) {

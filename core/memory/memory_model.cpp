@@ -124,6 +124,7 @@ MemoryCounts memory_counts(const scene::Scene& s, const LatticeUnits& u) {
   c.velocity_profile = run::analysis_window(s).periods > 0;  // the driver samples u(y) in it
   c.vtk = s.vtk;
   c.checkpoints = s.checkpoint_interval > 0;
+  c.population_bytes = s.precision == "fp32" ? 4 : 8;
   if (!s.has_cells()) return c;
   const membrane::TriMesh ref = cells::reference_shape(s);
   c.cells = cells::requested_cells(s, u, cells::counting_volume(s, ref));
@@ -159,7 +160,7 @@ MemoryEstimate host_memory_estimate(const MemoryCounts& c, const std::string& ba
   double mesh = 0;
   if (cells) mesh = 32.0 * c.nodes_per_cell + 88.0 * c.elements_per_cell + 56.0 * c.edges_per_cell;
   if (gpu) {  // the populations pass through the host; the rest lives on the device
-    const double storage = kQ * kDouble;  // FP64 storage, rbcrheo's
+    const double storage = kQ * c.population_bytes;  // the storage-precision copy
     Phase setup{"solver set-up", N * (moments + populations + storage), 0, kProgramBytes};
     Phase init{"initial state", N * (moments + populations + storage), 0, kProgramBytes + mesh};
     if (cells) init.cells = 24 * M;  // the placement, uploaded
@@ -213,20 +214,21 @@ MemoryEstimate host_memory_estimate(const scene::Scene& s, const LatticeUnits& u
   return host_memory_estimate(memory_counts(s, u), backend);
 }
 
-MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading, int population_bytes) {
+MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading) {
   // cudaMemGetInfo on an H100 (docs/gpu.md, "Memory"): 304.6 B per lattice node for the fluid,
   // its two lattices of 19 populations (304 B in FP64) and 0.6 B of wall momenta and rows; with
   // cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 455.5 B per membrane
-  // node with the tiled spreading (the sorted gather adds 1,951 B).
-  const double per_node = 2 * kQ * population_bytes + 0.6 + (c.cells > 0 ? 48.0 : 0.0) +
+  // node with the tiled spreading (the sorted gather adds 1,951 B). FP32 storage halves the
+  // populations (152 B per node; the rest is unchanged).
+  const double per_node = 2 * kQ * c.population_bytes + 0.6 + (c.cells > 0 ? 48.0 : 0.0) +
                           (c.viscosity_contrast ? 8.0 : 0.0);
   const double per_marker = spreading == "gather" ? 455.5 + 1951.0 : 455.5;
   const Phase p{"time loop", per_node * c.lattice_nodes, per_marker * c.markers(), 0};
   return estimate_of({p}, c, "gpu", true);
 }
 
-MemoryEstimate device_memory_estimate(const scene::Scene& s, const LatticeUnits& u, int population_bytes) {
-  return device_memory_estimate(memory_counts(s, u), s.spreading, population_bytes);
+MemoryEstimate device_memory_estimate(const scene::Scene& s, const LatticeUnits& u) {
+  return device_memory_estimate(memory_counts(s, u), s.spreading);
 }
 
 std::string format_bytes(double bytes) {

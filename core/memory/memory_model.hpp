@@ -30,6 +30,7 @@ struct MemoryCounts {
   bool velocity_profile = false;    // oscillatory with >= 1 analysis period: u(y) kept per sample
   bool vtk = false, checkpoints = false;  // output.vtk; output.checkpoint_interval > 0
   bool vtk_force = false;                 // cells with output.vtk and output.vtk_force: F in each .vti
+  int population_bytes = 8;               // --backend gpu's storage: 8, or 4 with gpu.precision = "fp32"
   double markers() const { return static_cast<double>(cells) * nodes_per_cell; }
 };
 MemoryCounts memory_counts(const scene::Scene& s, const LatticeUnits& u);
@@ -59,9 +60,9 @@ struct MemoryEstimate {
 // built on the host and the copies of the checkpoints and snapshots; not the CUDA runtime's own).
 MemoryEstimate host_memory_estimate(const MemoryCounts& c, const std::string& backend);
 MemoryEstimate host_memory_estimate(const scene::Scene& s, const LatticeUnits& u, const std::string& backend);
-// population_bytes: 8 (FP64 storage, what rbcrheo runs) or 4 (gpu::Storage::fp32).
-MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading, int population_bytes = 8);
-MemoryEstimate device_memory_estimate(const scene::Scene& s, const LatticeUnits& u, int population_bytes = 8);
+// The populations in c.population_bytes (gpu.precision); spreading: gpu.spreading.
+MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading);
+MemoryEstimate device_memory_estimate(const scene::Scene& s, const LatticeUnits& u);
 
 // "336.0 B x 262,144 lattice nodes + 9.1 MB once, peak at the time loop": the figures of an
 // estimate, for `rbcrheo info`, the run header and the refusal.

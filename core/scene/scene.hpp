@@ -40,6 +40,7 @@ struct Scene {
   double C = 100, Ca0 = 0.05, lambda = 5, kb = 5e-19, Gs = 4e-6, a0 = 4e-6;
   // [gpu]
   std::string spreading = "tiled";
+  std::string precision = "fp64";  // population storage of --backend gpu (core/lbm/population_storage.hpp)
   // [output]
   bool vtk = true;
   bool vtk_force = false;  // the spread force density in each .vti (24 B per node)

@@ -97,10 +97,14 @@ std::vector<KeySpec> build() {
       real("cells", "kb", &Scene::kb, "J", "5e-19", 0, false, 1e-15, false, "bending modulus (Li et al. 2005)"),
       real("cells", "Gs", &Scene::Gs, "N/m", "4e-6", 0, true, 1, false, "surface shear modulus (converts kb)"),
       real("cells", "a0", &Scene::a0, "m", "4e-6", 0, true, 1, false, "cell radius (converts kb)"),
-      // [gpu] implementation choices of the CUDA backend (no effect on the physics)
+      // [gpu] implementation choices of the CUDA backend (spreading: no effect on the physics)
       text("gpu", "spreading", &Scene::spreading, "\"tiled\"", {"gather", "atomic", "tiled"},
            "--backend gpu: shared-memory tiles (fastest), sorted gather, or integer atomics; all three add "
            "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
+      text("gpu", "precision", &Scene::precision, "\"fp64\"", {"fp64", "fp32"},
+           "--backend gpu: storage of the populations; fp32 keeps f_i - w_i in floats (152 instead of 304 B per "
+           "node, FP64 arithmetic; not bit for bit with the reference: docs/gpu.md, FP32 storage); the host "
+           "backends store FP64 and refuse fp32"),
       // [output]
       boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML snapshots for ParaView: the fluid fields and, with cells, the membranes (fields.pvd)"),
       boolean("output", "vtk_force", &Scene::vtk_force, "false",

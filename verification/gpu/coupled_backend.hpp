@@ -1,5 +1,5 @@
 #pragma once
-// The fluid and the cell stages of one backend for a scene, the fluid at rest: what the GPU
+// The fluid and the cell stages of one backend for a scene (gpu.precision included), the fluid at rest: what the GPU
 // cross-checks run the same scene on, once on the reference and once on the device.
 #include <memory>
 
@@ -21,7 +21,7 @@ struct CoupledBackend {
 inline CoupledBackend make_coupled_backend(bool gpu, const scene::Scene& s, const LatticeUnits& u) {
   CoupledBackend b;
   if (gpu) {
-    b.solver = gpu::make_lbm_solver(u.grid, u.tau0);
+    b.solver = gpu::make_lbm_solver(u.grid, u.tau0, s.precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
     b.cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
   } else {
     b.solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);

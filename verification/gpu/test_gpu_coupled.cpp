@@ -184,6 +184,33 @@ TEST(GpuCoupled, RbcSaosSceneWithPeskinKernelTimeSeriesAgree) {
   compare_runs(kRbc, "rbc_saos_peskin4", kRbcLong + std::vector<std::string>{"cells.delta_kernel=peskin4"});
 }
 
+// gpu.precision = "fp32" (core/lbm/population_storage.hpp) against the FP64 reference: the cost
+// in accuracy of storing f_i - w_i as floats, on the capsule's D and the RBC's mu_sp. Bound: a
+// stored deviation keeps 2^-24 = 6e-8 of itself; over these 2,016 steps such roundings add up
+// like a random walk (sqrt(2016) = 45, 2.7e-6), so 1e-5 of each column's largest value. Either
+// build: the FP32 rounding is far above FMA's.
+namespace {
+void fp32_storage_cost(const char* text, const std::string& name, const std::vector<std::string>& sets) {
+  const std::string base = testing::TempDir() + "gpu_coupled_fp32_" + name;
+  const Run ref = run(text, sets, false, base + "_ref");
+  const Run dev = run(text, sets + std::vector<std::string>{"gpu.precision=fp32"}, true, base + "_gpu");
+  ASSERT_EQ(ref.steps, dev.steps) << name;
+  double dD, dmu;
+  max_rel_differences(dev.csv, ref.csv, dD, dmu);
+  std::printf("[coupled, %s] %s, FP32 storage against the FP64 reference: %lld steps, max rel difference "
+              "taylor_D %.3e, mu_sp %.3e\n", gpu::build_policy().c_str(), name.c_str(), ref.steps, dD, dmu);
+  EXPECT_GT(dD + dmu, 0.0) << name << ": FP32 storage gave the FP64 bits (was it used?)";
+  EXPECT_LE(dD, 1e-5) << name;
+  EXPECT_LE(dmu, 1e-5) << name;
+}
+}  // namespace
+
+TEST(GpuCoupled, Fp32StorageCostsLessThan1e5OfDAndMuSp) {
+  RBC_REQUIRE_GPU();
+  fp32_storage_cost(kCapsule, "capsule", {});
+  fp32_storage_cost(kRbc, "rbc_saos", kRbcLong);
+}
+
 TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator

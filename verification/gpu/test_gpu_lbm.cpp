@@ -4,10 +4,12 @@
 // printed, and bounded (see kFastRelTol).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
+#include "core/lbm/d3q19.hpp"
 #include "core/lbm/fluid_solver.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "reference/lbm_solver.hpp"
@@ -151,4 +153,31 @@ TEST(GpuLbm, Fp32StorageDeviationIsBoundedByFloatRounding) {
   std::printf("  FP32 storage after 1000 steps: rho max rel %.3e, u max rel (to max|u|) %.3e\n", dr.max_rel, du.max_rel);
   EXPECT_LT(dr.max_rel, std::sqrt(1000.0) * 6e-8 * 10);
   EXPECT_LT(du.max_rel, 1e-3);  // u ~ 0.02 carries the float rounding of f ~ 0.05: ~1e-6/0.02 per step
+}
+
+// FP32 storage keeps f_i - w_i (core/lbm/population_storage.hpp): the rest state goes up and
+// comes back bit for bit (its deviation is 0), and any state comes back within one float
+// rounding of its deviation, 2^-24 |f_i - w_i|, plus the double rounding of adding w_i back
+// (2^-53 |f_i|): the bound is of the deviation, not of f_i itself.
+TEST(GpuLbm, Fp32StorageKeepsTheDeviationFromRest) {
+  RBC_REQUIRE_GPU();
+  const Grid g{17, 11, 13};
+  const std::size_t N = g.nodes();
+  auto gpu = gpu::make_lbm_solver(g, 1.0, gpu::Storage::fp32);
+  std::vector<double> rest(d3q19::Q * N), back;
+  fill_rest_populations(N, rest.data());
+  gpu->set_populations(rest);
+  gpu->get_populations(back);
+  EXPECT_EQ(back, rest) << "the rest state did not survive FP32 storage exactly";
+  const auto f0 = test::random_state(g, 11);
+  gpu->set_populations(f0);
+  gpu->get_populations(back);
+  ASSERT_EQ(back.size(), f0.size());
+  double worst = 0;  // |back - f| / (2^-24 |f - w| + 2^-53 |f|)
+  for (std::size_t k = 0; k < f0.size(); ++k) {
+    const double dev = std::fabs(f0[k] - d3q19::w(static_cast<int>(k / N)));
+    worst = std::max(worst, std::fabs(back[k] - f0[k]) / (std::ldexp(dev, -24) + std::ldexp(std::fabs(f0[k]), -53)));
+  }
+  std::printf("  FP32 storage round trip: max |f' - f| = %.3f of (2^-24 |f - w| + 2^-53 |f|)\n", worst);
+  EXPECT_LE(worst, 1.0 + 1e-6);
 }

@@ -415,3 +415,29 @@ TEST(Cli, StressletSplitAddsTwoColumnsThatSumToMuSp) {
   fs::remove_all(a);
   fs::remove_all(b);
 }
+
+// gpu.precision (docs/gpu.md, FP32 storage): "fp32" is a storage of --backend gpu only, so a host
+// backend refuses it before anything is written (exit 2, naming the key and what it allows); an
+// unknown value names the choices; and the device estimate of `info` drops by the halved
+// populations, 152 B for each of the default scene's 12 x 16 x 12 nodes.
+TEST(Cli, Fp32PrecisionIsAGpuStorageTheHostBackendsRefuse) {
+  const fs::path dir = fs::temp_directory_path() / ("rbcrheo_cli_fp32_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  std::string out;
+  for (const char* backend : {"cpu", "reference"}) {
+    EXPECT_EQ(run("run default --quiet --set gpu.precision=\\\"fp32\\\" --backend " + std::string(backend) +
+                  " --out " + dir.string(), &out), 2) << out;
+    EXPECT_NE(out.find("gpu.precision = \"fp32\""), std::string::npos) << out;
+    EXPECT_NE(out.find("--backend " + std::string(backend) + " stores FP64"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir));
+  }
+  EXPECT_EQ(run("info default --set gpu.precision=\\\"fp16\\\"", &out), 2);
+  EXPECT_NE(out.find("fp64, fp32"), std::string::npos) << out;
+  auto gpu_gb = [&](const std::string& sets) {
+    EXPECT_EQ(run("info default --json " + sets, &out), 0) << out;
+    const auto k = out.find("\"gpu_memory_gb\":");
+    return k == std::string::npos ? 0.0 : std::atof(out.c_str() + k + 16);
+  };
+  const double fp64 = gpu_gb(""), fp32 = gpu_gb("--set gpu.precision=\\\"fp32\\\"");
+  EXPECT_NEAR((fp64 - fp32) * 1e9, 152.0 * 12 * 16 * 12, 1.0);  // the JSON's digits: 1e-9 GB
+}

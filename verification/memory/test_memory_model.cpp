@@ -115,7 +115,9 @@ TEST(MemoryModel, DeviceEstimateKeepsTheH100Figures) {
   const auto free = scene::load_scene_text("[domain]\na0_nodes = 4\nH = 4.0\nLx = 4.0\nLz = 4.0\n", "free");
   const auto fu = derive_units(free);
   EXPECT_DOUBLE_EQ(memory::device_memory_estimate(free, fu).total, 304.6 * 16 * 16 * 16);
-  EXPECT_DOUBLE_EQ(memory::device_memory_estimate(free, fu, 4).per_node, 152.6);
+  const auto fp32 = scene::load_scene_text(
+      "[domain]\na0_nodes = 4\nH = 4.0\nLx = 4.0\nLz = 4.0\n[gpu]\nprecision = \"fp32\"\n", "fp32");
+  EXPECT_DOUBLE_EQ(memory::device_memory_estimate(fp32, derive_units(fp32)).per_node, 152.6);
   const auto dense = scene::load_scene_text(
       "[domain]\na0_nodes = 16\nH = 10.0\nLx = 16.0\nLz = 16.0\n[cells]\nphi = 0.41\nmesh_level = 4\nlambda = 5.0\n"
       "shape = \"rbc_thin\"\n",
