@@ -191,11 +191,12 @@ void DeviceCellSystem::spread(FluidSolver& fluid) {
   d.timed_steps += d.clock.on;
 }
 
-void DeviceCellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) {
+void DeviceCellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator,
+                                  double dt) {
   Impl& d = *d_;
   const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
-  d.ibm.advance(u, walls, integrator, 1.0, d.X.data(), d.M);
+  d.ibm.advance(u, walls, integrator, dt, d.X.data(), d.M);
   d.clock.end(kNodeUpdate);
 }
 

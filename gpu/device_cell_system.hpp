@@ -73,7 +73,7 @@ class DeviceCellSystem final : public run::CellStepper {
   void attach(FluidSolver& fluid) override;  // throws unless fluid is the gpu solver
   void membrane_forces(double x_scale, double F_scale) override;  // scale, gpu_membrane, scale
   void spread(FluidSolver& fluid) override;  // tiles, atomics or sorted gather (all fixed point)
-  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) override;
+  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator, double dt) override;
   void project_volumes(double x_scale, double X_scale) override;  // one block per cell
   void check_markers() override;     // 4 bytes back: the first marker outside, if any
   double max_displacement() override;  // a device reduction, 8 bytes back

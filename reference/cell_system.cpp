@@ -37,9 +37,9 @@ void CellSystem::spread(FluidSolver& fluid) {
   fluid.set_force_field(field_);
 }
 
-void CellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) {
+void CellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator, double dt) {
   fluid.macroscopic(rho_, u_);
-  advance_markers(u_, g_, walls, integrator, 1.0, X_, settings().delta_kernel);
+  advance_markers(u_, g_, walls, integrator, dt, X_, settings().delta_kernel);
 }
 
 void CellSystem::project_volumes(double x_scale, double X_scale) {

@@ -44,7 +44,7 @@ class CellSystem final : public run::CellStepper {
   void attach(FluidSolver& fluid) override;
   void membrane_forces(double x_scale, double F_scale) override;
   void spread(FluidSolver& fluid) override;
-  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) override;
+  void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator, double dt) override;
   void project_volumes(double x_scale, double X_scale) override;
   void check_markers() override;
   double max_displacement() override;

@@ -32,7 +32,9 @@ class CellStages {
   // Membrane forces at the current node positions, spread onto the fluid's force field (Guo).
   virtual void spread_forces(FluidSolver& fluid) = 0;
   // After fluid.step: move the nodes with the fluid's new velocity field; walls at that time.
-  virtual void advect(FluidSolver& fluid, const WallSpeeds& walls) = 0;
+  // dt: the node update's time step in fluid steps, 1, or the steps since the last update under
+  // cells.update_every (core/run/cell_update_cycle.hpp).
+  virtual void advect(FluidSolver& fluid, const WallSpeeds& walls, double dt = 1.0) = 0;
   // Rebuild the indicator and the fluid's tau field when the nodes have moved more than the
   // bound since the last rebuild; returns true if it did.
   virtual bool update_viscosity(FluidSolver& fluid) = 0;

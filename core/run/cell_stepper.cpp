@@ -18,8 +18,8 @@ void CellStepper::spread_forces(FluidSolver& fluid) {
   spread(fluid);
 }
 
-void CellStepper::advect(FluidSolver& fluid, const WallSpeeds& walls) {
-  move_nodes(fluid, walls, settings_.integrator);
+void CellStepper::advect(FluidSolver& fluid, const WallSpeeds& walls, double dt) {
+  move_nodes(fluid, walls, settings_.integrator, dt);
   if (settings_.volume_constraint) project_volumes(settings_.to_a0(), settings_.a0);
   check_markers();
 }

@@ -24,7 +24,7 @@ class CellStepper : public CellStages {
  public:
   void start(FluidSolver& fluid) final;
   void spread_forces(FluidSolver& fluid) final;
-  void advect(FluidSolver& fluid, const WallSpeeds& walls) final;
+  void advect(FluidSolver& fluid, const WallSpeeds& walls, double dt = 1.0) final;
   bool update_viscosity(FluidSolver& fluid) final;
   CellObservables observe(FluidSolver& fluid, const WallSpeeds& walls) final;
   double membrane_mu_sp(FluidSolver& fluid, const WallSpeeds& walls) final;
@@ -52,8 +52,9 @@ class CellStepper : public CellStages {
   virtual void membrane_forces(double x_scale, double F_scale) = 0;
   // F at X onto the fluid's force field, and the walls' direct share (core/ibm/wall_force.hpp).
   virtual void spread(FluidSolver& fluid) = 0;
-  // One node update (dt = 1) with the fluid's velocity after its step and the walls at that time.
-  virtual void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator) = 0;
+  // One node update of dt fluid steps with the fluid's velocity after its step and the walls at
+  // that time.
+  virtual void move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator, double dt) = 0;
   // Every cell's volume back to V0 (core/membrane/volume_projection.hpp) at x = x_scale X,
   // then X = X_scale x.
   virtual void project_volumes(double x_scale, double X_scale) = 0;

@@ -84,6 +84,7 @@ void write_loop_state(std::ostream& o, const LoopState& st) {
   io::write_pod(o, st.ts_bytes);
   io::write_pod(o, st.wall_seconds);
   io::write_pod(o, st.phase_seconds);
+  io::write_pod(o, st.cell_cycle_start);
 }
 
 LoopState read_loop_state(std::istream& in) {
@@ -106,6 +107,7 @@ LoopState read_loop_state(std::istream& in) {
   st.ts_bytes = io::read_pod<long long>(in, "timeseries length");
   st.wall_seconds = io::read_pod<double>(in, "wall time");
   st.phase_seconds = io::read_pod<decltype(st.phase_seconds)>(in, "phase times");
+  st.cell_cycle_start = io::read_pod<long long>(in, "cell update cycle");
   return st;
 }
 

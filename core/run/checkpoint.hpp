@@ -41,11 +41,12 @@ struct LoopState {
   long long ts_bytes = 0;           // length of timeseries.csv at the checkpoint
   double wall_seconds = 0;          // time-loop seconds before this invocation
   std::array<double, PhaseClock::kCount> phase_seconds{};
+  long long cell_cycle_start = 0;   // the step the cell stages last updated at (cells.update_every)
 };
 
 inline const char* kCheckpointFile = "checkpoint.bin";
 inline const char* kPreviousCheckpointFile = "checkpoint.prev.bin";
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;  // 3: + the cell update cycle
 
 // A checkpoint that fails its format version or a checksum (or is cut short): what() names the
 // file and what failed. Bad input of `rbcrheo resume` (exit 2).

@@ -14,6 +14,7 @@
 #include "core/cells/wall_layer.hpp"
 #include "core/io/append_file.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/run/cell_update_cycle.hpp"
 #include "core/run/checkpoint.hpp"
 #include "core/run/instability.hpp"
 #include "core/run/phase_clock.hpp"
@@ -100,8 +101,10 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
   // wall stress is the mean of the exchanges of steps n-1 and n (at t_n -+ 1/2): second order.
   PhaseClock clock(st.phase_seconds);
   long long saved_at = -1;  // the step of the last checkpoint this invocation wrote
+  CellUpdateCycle cycle(s.update_every, st.cell_cycle_start);  // a resumed run goes on mid-cycle
   auto save_checkpoint = [&](long long next) {
     st.n = next;
+    st.cell_cycle_start = cycle.start();
     ts_file->sync();  // the rows the checkpoint counts are on disk before it
     st.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
     st.last = r.last;
@@ -127,7 +130,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     CellObservables obs{};
     double membrane_mu = 0;  // output.stresslet_split: mu_sp's membrane term
     if (cells) {  // immersed boundary: membrane forces of t_n onto the lattice (Guo forcing)
-      cells->spread_forces(solver);
+      if (cycle.begins_at(n)) cells->spread_forces(solver);  // a sample step always begins one
       clock.lap(PhaseClock::kForces);
       if (sample) obs = cells->observe(solver, shear.walls(static_cast<double>(n)));
       if (sample && s.stresslet_split) membrane_mu = cells->membrane_mu_sp(solver, shear.walls(static_cast<double>(n)));
@@ -157,11 +160,14 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       r.last = obs;
       if (layer && t >= t_layer) layer->add_sample(cells->node_positions());  // nodes of t_n
     }
-    if (static_cast<double>(n + 1 - n_pre) >= next_sample) previous = wall_momentum();  // next row
+    const bool sample_next = static_cast<double>(n + 1 - n_pre) >= next_sample;
+    if (sample_next) previous = wall_momentum();  // next row
     clock.lap(PhaseClock::kOutput);
-    if (cells) {  // nodes move with the fluid of t_{n+1}; viscosity field follows them
+    const bool vtk_due = s.vtk && next_vtk > 0 && n + 1 >= next_vtk;
+    const bool checkpoint_due = st.next_checkpoint > 0 && n + 1 >= st.next_checkpoint && n + 1 < u.total_steps;
+    if (cells && cycle.ends_after(n, sample_next || vtk_due || n + 1 == u.total_steps)) {  // nodes move with the fluid of t_{n+1}; viscosity follows
       try {
-        cells->advect(solver, shear.walls(n + 1.0));
+        cells->advect(solver, shear.walls(n + 1.0), cycle.close_after(n));
       } catch (const std::domain_error& e) {  // a marker not finite or beyond a wall
         ts_file->flush();
         throw std::runtime_error(instability_message(e.what(), strain_at(n + 1), n + 1));
@@ -175,7 +181,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       st.t_prof.push_back(t_int);
       sample_velocity_profile(solver, u.U_wall, st.u_prof, rho_f, u_f);
     }
-    if (s.vtk && next_vtk > 0 && n + 1 >= next_vtk) {
+    if (vtk_due) {
       next_vtk += s.vtk_interval * u.steps_per_strain;
       write_vtk_snapshot(opt.out_dir, vtk_index++, strain_at(n + 1), solver, u, cells, shear.walls(n + 1.0), triangles,
                          s.vtk_force, snapshots);
@@ -184,7 +190,7 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
       ts_file->flush();  // rows on disk as the run goes (tail -f timeseries.csv)
       progress.print(n + 1, strain_at(n + 1));
     }
-    if (st.next_checkpoint > 0 && n + 1 >= st.next_checkpoint && n + 1 < u.total_steps) {
+    if (checkpoint_due) {
       st.next_checkpoint += s.checkpoint_interval * u.steps_per_strain;
       save_checkpoint(n + 1);
     }

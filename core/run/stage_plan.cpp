@@ -36,8 +36,11 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
     else
       p.left_out.push_back({"volume-constraint", "cells.volume_constraint = false"});
     const char* delta = s.delta_kernel == "peskin4" ? "Peskin 4-point delta" : "cosine 4-point delta";
+    std::string every = "";
+    if (s.update_every > 1)
+      every = ", cells updated every " + std::to_string(s.update_every) + " fluid steps (and at every sample)";
     p.run.push_back({"immersed-boundary", std::string(delta) + ", fixed-point spreading (" + s.wall_spreading +
-                                              " at the walls), " + s.integrator + " node update"});
+                                              " at the walls), " + s.integrator + " node update" + every});
     if (contrast) {
       std::snprintf(b, sizeof b, "lambda = %g, tau1 = %g, indicator rebuilt every %g dx of motion", s.lambda, u.tau1,
                     s.indicator_bound);

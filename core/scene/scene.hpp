@@ -32,6 +32,7 @@ struct Scene {
   double packing_seconds = 60;       // its CPU time limit
   double x = 0, y = 0, z = 0, tilt = 0;
   std::string integrator = "rk4";
+  int update_every = 1;  // fluid steps per cell-stage update (core/run/cell_update_cycle.hpp)
   bool volume_constraint = true;
   double indicator_bound = 0.1;
   std::string shape = "rbc";

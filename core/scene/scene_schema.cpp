@@ -83,6 +83,10 @@ std::vector<KeySpec> build() {
       real("cells", "tilt", &Scene::tilt, "deg", "0.0", -180, false, 180, false,
            "rotation of every cell about x through its centre (shear plane); RBC axis starts along y"),
       text("cells", "integrator", &Scene::integrator, "\"rk4\"", {"rk4", "euler"}, "membrane node update (paper: explicit RK4)"),
+      integer("cells", "update_every", &Scene::update_every, "steps", "1", 1, 1000,
+              "fluid steps per update of the cell stages (forces, spreading, node update of that many steps; "
+              "HemoCell's time-scale separation); 1 = every step, the paper's scheme; above 1 changes the "
+              "results (docs/method/09-multirate.md)"),
       boolean("cells", "volume_constraint", &Scene::volume_constraint, "true", "restore each cell's volume every step (Freund 2007)"),
       real("cells", "indicator_bound", &Scene::indicator_bound, "dx", "0.1", 0, true, 1, false,
            "largest membrane displacement between viscosity-indicator updates"),

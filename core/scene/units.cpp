@@ -61,7 +61,8 @@ LatticeUnits derive_units(const scene::Scene& s) {
     const double K = s.law == "skalak" ? u.Gs * (1 + 2 * s.C) : 3 * u.Gs;
     u.area_stiffness_per_step = K / u.nu0;
     u.mesh_spacing = u.a0 * membrane::mesh_quality(cells::reference_shape(s)).edge_mean;
-    u.membrane_stability_number = u.area_stiffness_per_step / u.mesh_spacing;
+    // Per membrane update: cells.update_every fluid steps (core/run/cell_update_cycle.hpp).
+    u.membrane_stability_number = s.update_every * u.area_stiffness_per_step / u.mesh_spacing;
     u.coupling_number = u.membrane_stability_number * u.nu0;
   }
 
@@ -102,15 +103,18 @@ LatticeUnits derive_units(const scene::Scene& s) {
     w << "membrane stability number K dt/(mu0 h) = " << u.membrane_stability_number << " (from cells.Ca0 = " << s.Ca0
       << ", cells.law = " << s.law;
     if (s.law == "skalak") w << ", cells.C = " << s.C;
-    w << ", cells.mesh_level = " << s.mesh_level << ") is above " << kStableMembraneNumber
+    w << ", cells.mesh_level = " << s.mesh_level;
+    if (s.update_every > 1) w << ", cells.update_every = " << s.update_every;
+    w << ") is above " << kStableMembraneNumber
       << ", the largest measured stable; runs diverged from " << kUnstableMembraneNumber
       << " (docs/stability.md): raise cells.Ca0 or domain.a0_nodes, lower fluid.Re, or coarsen the mesh";
     u.warnings.push_back(w.str());
   }
   if (s.has_cells() && u.coupling_number > kStableCouplingNumber) {
     std::ostringstream w;
-    w << "coupling number K dt^2/(rho h dx^2) = Sigma nu0 = " << u.coupling_number << " (fluid.tau0 = " << s.tau0
-      << ") is above " << kStableCouplingNumber << ", the largest measured stable; runs stopped from "
+    w << "coupling number K dt^2/(rho h dx^2) = Sigma nu0 = " << u.coupling_number << " (fluid.tau0 = " << s.tau0;
+    if (s.update_every > 1) w << ", cells.update_every = " << s.update_every;
+    w << ") is above " << kStableCouplingNumber << ", the largest measured stable; runs stopped from "
       << kUnstableCouplingNumber
       << " (docs/stability.md, \"Stability at tau0 > 1\"): lower fluid.tau0, raise cells.Ca0 or coarsen the mesh";
     u.warnings.push_back(w.str());
@@ -151,6 +155,11 @@ LatticeUnits derive_units(const scene::Scene& s) {
     o << "scene key output.checkpoint_interval = " << s.checkpoint_interval << ": would write "
       << s.t_end / s.checkpoint_interval << " checkpoints; allowed: checkpoint_interval >= t_end/10000 = "
       << s.t_end / 10000 << " (or 0: none)";
+    throw InputError(o.str());
+  }
+  if (s.update_every != 1 && !s.has_cells()) {
+    o << "scene key cells.update_every = " << s.update_every << ": the scene has no cells (cells.count = 0, "
+         "cells.phi = 0), so there is no cell stage to update; allowed: 1, or cells.count >= 1 or cells.phi > 0";
     throw InputError(o.str());
   }
   if (s.stresslet_split && !s.has_cells()) {

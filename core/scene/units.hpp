@@ -38,7 +38,7 @@ struct LatticeUnits {
   // Stiffness of the explicit membrane coupling (docs/stability.md), cells only:
   double area_stiffness_per_step;  // S_K = K dt / (mu0 dx), K = Gs (1 + 2C) (Skalak) or 3 Gs (NH)
   double mesh_spacing;             // h: mean edge length of the membrane mesh [dx]
-  double membrane_stability_number;  // Sigma = K dt / (mu0 h) = S_K dx / h
+  double membrane_stability_number;  // Sigma = K dt_m / (mu0 h) = k S_K dx / h, dt_m = k dt (k = cells.update_every)
   double coupling_number = 0;        // Sigma nu0 = K dt^2 / (rho0 h dx^2): decides at every tau0
   std::vector<std::string> warnings;
 };

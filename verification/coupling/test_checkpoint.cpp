@@ -101,6 +101,20 @@ TEST(Checkpoint, ThreeCellsResumeBitForBit) {
   expect_resume_identical(plain, ckpt, 700, "cells", {"timeseries.csv", "phi_y.csv"});
 }
 
+// The same with cells.update_every = 7 at Ca0 = 0.4 (Sigma 28 per update; core/run/cell_update_cycle.hpp):
+// the checkpoints at steps 240 and 480 fall inside cycles (neither a multiple of 7 nor a sample
+// step), and the resumed run goes on from the cycle's first step and its force field, as the
+// uninterrupted run does; checkpoints do not end a cycle, so the plain run needs none.
+TEST(Checkpoint, ThreeCellsMidUpdateCycleResumeBitForBit) {
+  std::vector<std::string> sets = test::kThreeCells;
+  for (const char* k : {"shear.t_end=4", "cells.Ca0=0.4", "cells.update_every=7", "shear.samples_per_period=25"})
+    sets.push_back(k);
+  const auto plain = scene::load_scene_text(test::kSmallRbcSaos, "ckpt7", sets);
+  sets.push_back("output.checkpoint_interval=0.5");
+  const auto ckpt = scene::load_scene_text(test::kSmallRbcSaos, "ckpt7", sets);
+  expect_resume_identical(plain, ckpt, 700, "cells_k7", {"timeseries.csv", "phi_y.csv"});
+}
+
 // Cell-free Stokes layer: 4 periods of f_in = 0.5 at a0 = 4 (3,840 steps), a checkpoint every
 // strain unit (480 steps) and a VTK snapshot at the end; stopped at step 3,000, resumed from 2,880.
 TEST(Checkpoint, CellFreeResumeBitForBit) {

@@ -211,6 +211,13 @@ TEST(GpuCoupled, Fp32StorageCostsLessThan1e5OfDAndMuSp) {
   fp32_storage_cost(kRbc, "rbc_saos", kRbcLong);
 }
 
+// cells.update_every = 3 at Ca0 = 0.4 (core/run/cell_update_cycle.hpp): the cycle is the driver's,
+// so both backends spread, hold and move by the same cycles; the node update's dt = L.
+TEST(GpuCoupled, RbcSaosSceneWithUpdateEveryTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  compare_runs(kRbc, "rbc_saos_every3", kRbcLong + std::vector<std::string>{"cells.update_every=3", "cells.Ca0=0.4"});
+}
+
 TEST(GpuCoupled, ThreeRbcsTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
   // Three cells side by side in x, 2 dx apart (an odd count; several-cell placement, indicator

@@ -285,3 +285,36 @@ TEST(Units, ViscosityContrastWarnsAtLargeLambda) {
   EXPECT_FALSE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 0.1875", 5.0));
   EXPECT_FALSE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 4.5", 1.0));  // no contrast: sec. 9's lambda = 1 runs
 }
+
+// cells.update_every = k (core/run/cell_update_cycle.hpp): the membrane moves once per k fluid
+// steps, so the explicit coupling's numbers are those of a step k dt: Sigma and Sigma nu0 both
+// scale by k. The default scene (Sigma 32.7) ran at k = 1 and diverged at k = 2 (Sigma 65.4, at
+// step 105) and k = 4 (docs/method/09-multirate.md): the header warns for both. A cell-free
+// scene has no cell stage to space out and refuses the key (exit 2).
+TEST(Units, UpdateEveryScalesTheMembraneStepsNumbers) {
+  auto units = [](int k) {
+    return derive_units(scene::load_scene("default", {"cells.update_every=" + std::to_string(k)}));
+  };
+  auto warned = [](const LatticeUnits& u) {
+    for (const auto& w : u.warnings)
+      if (w.find("membrane stability number") != std::string::npos &&
+          w.find("cells.update_every") != std::string::npos)
+        return true;
+    return false;
+  };
+  const LatticeUnits one = units(1), two = units(2), four = units(4);
+  EXPECT_NEAR(one.membrane_stability_number, 32.7, 0.05);
+  EXPECT_DOUBLE_EQ(two.membrane_stability_number, 2 * one.membrane_stability_number);
+  EXPECT_DOUBLE_EQ(four.membrane_stability_number, 4 * one.membrane_stability_number);
+  EXPECT_DOUBLE_EQ(four.coupling_number, 4 * one.coupling_number);
+  EXPECT_FALSE(warned(one));
+  EXPECT_TRUE(warned(two));
+  EXPECT_TRUE(warned(four));
+  try {
+    derive_units(scene::load_scene("default", {"cells.count=0", "cells.update_every=2"}));
+    ADD_FAILURE() << "a cell-free scene took cells.update_every = 2";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cells.update_every = 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("allowed: 1"), std::string::npos) << e.what();
+  }
+}

@@ -80,7 +80,7 @@ const char* kTags[] = {"SCEN", "LOOP", "FLUI", "CELL", "WALL"};
 
 }  // namespace
 
-// The layout of checkpoint.hpp, read by hand: magic, version 2, the header's CRC-32C, then the
+// The layout of checkpoint.hpp, read by hand: magic, version 3, the header's CRC-32C, then the
 // five blocks (u64 length, tag, payload, CRC-32C of tag and payload) and nothing after them.
 TEST(CheckpointIntegrity, FileHasTheDocumentedLayout) {
   const fs::path d = fresh("layout");
@@ -91,7 +91,7 @@ TEST(CheckpointIntegrity, FileHasTheDocumentedLayout) {
   std::uint32_t version, hcrc;
   std::memcpy(&version, f.data() + 8, 4);
   std::memcpy(&hcrc, f.data() + 12, 4);
-  EXPECT_EQ(version, 2u);
+  EXPECT_EQ(version, 3u);
   EXPECT_EQ(hcrc, io::crc32c(f.data(), 12));
   std::size_t at = 16;
   for (const char* tag : kTags) {
@@ -145,13 +145,13 @@ TEST(CheckpointIntegrity, AnyChangedByteIsRefusedNamingWhatFailed) {
   EXPECT_NE(with(s).find("checksum of the header"), std::string::npos) << with(s);
   s = f;  // version 1 (no checksums yet), as an older rbcrheo wrote it
   s[8] = 1;
-  EXPECT_NE(with(s).find("format version 1, this rbcrheo reads version 2"), std::string::npos) << with(s);
+  EXPECT_NE(with(s).find("format version 1, this rbcrheo reads version 3"), std::string::npos) << with(s);
   s = f;  // a later version with its header checksum in order
-  const std::uint32_t v3 = 3;
-  std::memcpy(&s[8], &v3, 4);
+  const std::uint32_t v4 = 4;
+  std::memcpy(&s[8], &v4, 4);
   const std::uint32_t c3 = io::crc32c(s.data(), 12);
   std::memcpy(&s[12], &c3, 4);
-  EXPECT_NE(with(s).find("format version 3"), std::string::npos) << with(s);
+  EXPECT_NE(with(s).find("format version 4"), std::string::npos) << with(s);
   EXPECT_NE(with(f.substr(0, f.size() - 1)).find("block WALL"), std::string::npos);  // cut short
   EXPECT_NE(with(f.substr(0, v.blocks[2].first + 100)).find("block FLUI"), std::string::npos);
   EXPECT_NE(with(f.substr(0, 10)).find("cut short in its header"), std::string::npos);
