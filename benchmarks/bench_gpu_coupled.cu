@@ -31,6 +31,7 @@
 
 #include "core/build_info.hpp"
 #include "benchmarks/gpu_timing.cuh"
+#include "core/run/cell_update_cycle.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
@@ -74,15 +75,23 @@ double free_bytes() {
   return static_cast<double>(f);
 }
 
+// The driver's order (core/run/run_driver.cpp), with its cell update cycle: cells.update_every = k
+// spreads once per k steps and moves the nodes by k (core/run/cell_update_cycle.hpp); k = 1 is
+// every step.
 struct Coupled {
   FluidSolver& fluid;
   gpu::DeviceCellSystem& cells;
   WallSpeeds walls{0.01, -0.01};
+  run::CellUpdateCycle cycle{1, 0};
+  long long n = 0;
   void step() {
-    cells.spread_forces(fluid);
+    if (cycle.begins_at(n)) cells.spread_forces(fluid);
     fluid.step(walls);
-    cells.advect(fluid, walls);
-    cells.update_viscosity(fluid);
+    if (cycle.ends_after(n, false)) {
+      cells.advect(fluid, walls, cycle.close_after(n));
+      cells.update_viscosity(fluid);
+    }
+    ++n;
   }
 };
 
@@ -101,7 +110,7 @@ int main(int argc, char** argv) {
   const double N = static_cast<double>(g.nodes());
 
   const double mem0 = free_bytes();
-  auto fluid = gpu::make_lbm_solver(g, u.tau0);
+  auto fluid = gpu::make_lbm_solver(g, u.tau0, s.precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
   run::initialise_at_rest(*fluid);
   const double mem_lbm = free_bytes();
   const WallSpeeds walls{0.01, -0.01};
@@ -122,6 +131,7 @@ int main(int argc, char** argv) {
   const int M = cells.num_markers(), nc = cells.num_cells();
   const int nn = M / nc;
   Coupled c{*fluid, cells, walls};
+  c.cycle = run::CellUpdateCycle(s.update_every, 0);
 
 
   // Coupled steps (the driver's order), gather spreading; then the breakdown with stage events.
@@ -210,8 +220,10 @@ int main(int argc, char** argv) {
 
   std::printf("\nGPU coupled step: %s, build: %s\n%s\n", gpu::device_description().c_str(), gpu::build_policy().c_str(),
               version_text().c_str());
-  std::printf("scene: %dx%dx%d lattice (%.2f M nodes), %d cells x %d nodes = %d markers, phi = %.3f, lambda = %g, %s\n",
-              g.nx, g.ny, g.nz, N * 1e-6, nc, nn, M, s.phi, s.lambda, s.integrator.c_str());
+  std::printf("scene: %dx%dx%d lattice (%.2f M nodes), %d cells x %d nodes = %d markers, phi = %.3f, lambda = %g, %s, "
+              "cells.update_every = %d, gpu.precision = %s\n",
+              g.nx, g.ny, g.nz, N * 1e-6, nc, nn, M, s.phi, s.lambda, s.integrator.c_str(), s.update_every,
+              s.precision.c_str());
   std::printf("timing: CUDA events, %d warm-up, median of %d repeats of %d steps\n", kWarm, kRepeats, kSteps);
   std::printf("  %-34s %10s %10s\n", "", "ms/step", "x fluid");
   std::printf("  %-34s %10.4f %10s   (%.1f GB/s for %.0f B/node)\n", "copy16, same footprint", ms_copy, "-", copy_gbs,
