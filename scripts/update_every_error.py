@@ -92,7 +92,20 @@ def main():
     ap.add_argument("--jobs", type=int, default=1, help="runs at once (each with --threads 1 when > 1)")
     ap.add_argument("--csv")
     ap.add_argument("--plot")
+    ap.add_argument("--replot", metavar="CSV", help="no runs: plot the rows of an earlier --csv")
     a = ap.parse_args()
+    if a.replot:
+        with open(a.replot) as f:
+            rows = [{k: (float(v) if k not in ("failed",) and v not in ("",) else v) for k, v in r.items()}
+                    for r in csv.DictReader(f)]
+        for r in rows:
+            r["k"] = int(r["k"])
+            if not r.get("failed"):
+                r.pop("failed", None)
+        qs = [q for q in STEADY + SAOS if q in rows[0] and rows[0][q] != ""]
+        if a.plot:
+            plot(rows, qs, a.plot, "%s, cells.update_every against k = 1" % os.path.basename(a.scene))
+        return
     if any(k < 1 for k in a.k):
         ap.error("--k: allowed 1 or more")
     name = os.path.splitext(os.path.basename(a.scene))[0]
