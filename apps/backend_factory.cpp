@@ -54,7 +54,8 @@ void check_backend_keys(const scene::Scene& s, const std::string& backend) {
   if (s.precision != "fp64" && backend != "gpu")
     throw InputError("scene key gpu.precision = \"" + s.precision + "\": only --backend gpu stores the populations in " +
                      "FP32; --backend " + backend + " stores FP64 (allowed with " + backend +
-                     ": \"fp64\"; docs/gpu.md, FP32 storage)");
+                     ": \"fp64\"); run it with --backend gpu, or set gpu.precision = \"fp64\" (docs/gpu.md, "
+                     "FP32 storage)");
 }
 
 std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0,

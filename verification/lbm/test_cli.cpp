@@ -429,6 +429,7 @@ TEST(Cli, Fp32PrecisionIsAGpuStorageTheHostBackendsRefuse) {
                   " --out " + dir.string(), &out), 2) << out;
     EXPECT_NE(out.find("gpu.precision = \"fp32\""), std::string::npos) << out;
     EXPECT_NE(out.find("--backend " + std::string(backend) + " stores FP64"), std::string::npos) << out;
+    EXPECT_NE(out.find("run it with --backend gpu"), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(dir));
   }
   EXPECT_EQ(run("info default --set gpu.precision=\\\"fp16\\\"", &out), 2);
