@@ -3,7 +3,7 @@
 # the host's (-ffp-contract=off) and GPU == reference to 0 ULP (docs/gpu.md).
 add_library(rbc_gpu STATIC
   device_cell_system.cu device_fixed_scale.cu gpu_ibm.cu gpu_indicator.cu gpu_lbm_solver.cu gpu_membrane.cu
-  gpu_observables.cu gpu_tiled_spreading.cu)
+  gpu_coupling_points.cu gpu_observables.cu gpu_tiled_spreading.cu)
 target_link_libraries(rbc_gpu PUBLIC rbc_core)
 target_include_directories(rbc_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rbc_gpu PUBLIC RBC_HAVE_CUDA=1)

@@ -11,6 +11,7 @@
 #include "gpu/cuda_check.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/device_cell_system.hpp"
+#include "gpu/gpu_coupling_points.hpp"
 #include "gpu/gpu_ibm.hpp"
 #include "gpu/gpu_indicator.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
@@ -81,8 +82,11 @@ struct DeviceCellSystem::Impl {
   GpuImmersedBoundary ibm;
   GpuInteriorIndicator indicator;
   GpuObservables observables;
+  GpuCouplingPoints coupling;
   int nc, M;
+  double r_d;  // cells.retraction [dx]; 0: the immersed boundary acts at X itself
   DeviceBuffer<Vec3> X, X_ind, x_a0, f, F, v;
+  DeviceBuffer<Vec3> Y, Y1;  // coupling points and their update (r_d > 0; core/ibm/coupling_point.hpp)
   ibm::WallSpreading rule;
   ibm::DeltaKernel kernel;
   DeviceBuffer<ibm::MarkerWallForce> wall;  // per marker, of the last spread (adjoint rule)
@@ -99,8 +103,8 @@ struct DeviceCellSystem::Impl {
 
   Impl(const run::CellSettings& k, cells::CellSetup c)
       : g(k.grid), membrane(c.reference, c.parameters), ibm(k.grid), indicator(k.grid, c.reference.mesh),
-        observables(c.reference), nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)),
-        M(static_cast<int>(c.X.size())), rule(k.wall_rule), kernel(k.delta_kernel) {
+        observables(c.reference), coupling(c.reference), nc(static_cast<int>(c.X.size() / c.reference.topology.num_nodes)),
+        M(static_cast<int>(c.X.size())), r_d(k.retraction), rule(k.wall_rule), kernel(k.delta_kernel) {
     ibm::check_markers_in_channel(g, c.X);
     ibm.set_wall_spreading(rule);
     ibm.set_delta_kernel(kernel);
@@ -108,6 +112,7 @@ struct DeviceCellSystem::Impl {
     X.upload(c.X);
     X_ind.upload(c.X);
     x_a0.resize(M), f.resize(M), F.resize(M), v.resize(M);
+    if (r_d != 0.0) Y.resize(M), Y1.resize(M);
     moved.resize(1);
     first_outside.resize(1);
   }
@@ -124,6 +129,14 @@ struct DeviceCellSystem::Impl {
     Vec3 p;
     RBC_CUDA_CHECK(cudaMemcpy(&p, X.data() + m, sizeof(Vec3), cudaMemcpyDeviceToHost));
     ibm::throw_marker_outside(static_cast<std::size_t>(m), p.y, g.ny);
+  }
+
+  // The points interpolation and spreading use: X, or the retracted points written to Y
+  // (reference CellSystem::coupling_points_now).
+  const Vec3* coupling_points_now() {
+    if (r_d == 0.0) return X.data();
+    coupling.points(X.data(), M, r_d, Y.data());
+    return Y.data();
   }
 
   void scale(const Vec3* in, double k, Vec3* out) {
@@ -177,14 +190,15 @@ void DeviceCellSystem::spread(FluidSolver& fluid) {
   const auto clear = d.clear_all ? GpuImmersedBoundary::Clear::all : GpuImmersedBoundary::Clear::touched;
   if (d.tiled && d.clear_all) d.tiled = d.make_tiled();  // a fresh spreader: its first call clears all
   d.clear_all = false;
+  const Vec3* Y = d.coupling_points_now();
   if (d.tiled)
-    d.tiled->spread(d.X.data(), d.F.data(), d.M, field);
+    d.tiled->spread(Y, d.F.data(), d.M, field);
   else if (d.atomic)
-    d.ibm.spread_atomic(d.X.data(), d.F.data(), d.M, field, clear);
+    d.ibm.spread_atomic(Y, d.F.data(), d.M, field, clear);
   else
-    d.ibm.spread(d.X.data(), d.F.data(), d.M, field, clear);
+    d.ibm.spread(Y, d.F.data(), d.M, field, clear);
   if (d.rule == ibm::WallSpreading::adjoint && d.M > 0) {
-    marker_wall_forces<<<blocks(d.M), kBlock>>>(d.X.data(), d.F.data(), d.M, d.g.ny, d.rule, d.kernel, d.wall.data());
+    marker_wall_forces<<<blocks(d.M), kBlock>>>(Y, d.F.data(), d.M, d.g.ny, d.rule, d.kernel, d.wall.data());
     RBC_CUDA_CHECK_LAUNCH();
   }
   d.clock.end(kSpreading);
@@ -196,7 +210,14 @@ void DeviceCellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, i
   Impl& d = *d_;
   const Vec3* u = device_of(fluid).device_velocity();
   d.clock.begin(kNodeUpdate);
-  d.ibm.advance(u, walls, integrator, dt, d.X.data(), d.M);
+  if (d.r_d == 0.0) {
+    d.ibm.advance(u, walls, integrator, dt, d.X.data(), d.M);
+  } else {  // X + (Phi(Y) - Y), core/ibm/coupling_point.hpp
+    const Vec3* Y = d.coupling_points_now();
+    RBC_CUDA_CHECK(cudaMemcpyAsync(d.Y1.data(), Y, d.M * sizeof(Vec3), cudaMemcpyDeviceToDevice));
+    d.ibm.advance(u, walls, integrator, dt, d.Y1.data(), d.M);
+    GpuCouplingPoints::move_with(Y, d.Y1.data(), d.M, d.X.data());
+  }
   d.clock.end(kNodeUpdate);
 }
 
@@ -238,15 +259,17 @@ void DeviceCellSystem::rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from)
 run::CellObservables DeviceCellSystem::summarize(FluidSolver& fluid, const WallSpeeds& walls,
                                                  const cells::ObservableScales& k) {
   Impl& d = *d_;
-  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
+  const Vec3* Y = d.coupling_points_now();  // the points the nodes move with, and the forces' arms
+  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, Y, d.M, d.v.data());
   d.scale(d.X.data(), settings().to_a0(), d.x_a0.data());  // the tensions at the current positions
   d.membrane.element_diagnostics(d.x_a0.data(), d.nc);
-  return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k);
+  return d.observables.summarize(d.X.data(), d.F.data(), d.v.data(), d.membrane.d_T1(), d.membrane.d_T2(), d.nc, k,
+                                 d.r_d == 0.0 ? nullptr : Y);
 }
 
 membrane::MembraneSnapshot DeviceCellSystem::snapshot(FluidSolver& fluid, const WallSpeeds& walls, double a0) {
   Impl& d = *d_;
-  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.X.data(), d.M, d.v.data());
+  d.ibm.interpolate(device_of(fluid).device_velocity(), walls, d.coupling_points_now(), d.M, d.v.data());
   std::vector<Vec3> X, v;
   d.X.download(X);
   d.v.download(v);

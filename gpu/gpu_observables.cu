@@ -21,6 +21,7 @@
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/gpu_observables.hpp"
+#include "gpu/node_area_normal.cuh"
 
 namespace rbc::gpu {
 
@@ -61,6 +62,7 @@ struct MeshView {
 // What cell_sums_kernel computes. A null pointer skips that part.
 struct CellInputs {
   const Vec3* x;  // positions; needed by every part except tensions with given areas
+  const Vec3* y;  // where the load acts, if not at x (the coupling points; reference cell_stresslets' y)
   // stresslet: q per node, or the nodal force F with q = (1 / A_i) F (summarize_cells)
   const Vec3* q;
   bool q_is_force;
@@ -77,14 +79,9 @@ struct CellInputs {
 
 unsigned grid_of(long long n) { return static_cast<unsigned>((n + kBlock - 1) / kBlock); }
 
-// reference nodal_area_normal for node i of the cell with nodes xc.
+// reference nodal_area_normal for node i of the cell with nodes xc (gpu/node_area_normal.cuh).
 __device__ cells::NodalAreaNormal node_area_normal(const MeshView& m, const Vec3* xc, int i) {
-  cells::NodalAreaNormal an;
-  for (int j = m.ie_off[i]; j < m.ie_off[i + 1]; ++j) {
-    const Tri t = m.tri[m.ie_ent[j] / 3];
-    an.add(cells::element_area_vector(xc[t.v[0]], xc[t.v[1]], xc[t.v[2]]));
-  }
-  return an;
+  return gpu::node_area_normal(NodeIncidence{m.tri, m.ie_off, m.ie_ent}, xc, i);
 }
 
 // ---- per-item passes ---------------------------------------------------------------------------
@@ -133,7 +130,8 @@ __global__ void __launch_bounds__(kBlock) cell_sums_kernel(MeshView m, CellInput
       const cells::NodalAreaNormal an = node_area_normal(m, xc, i);
       const double A = an.area();
       const Vec3 q = in.q_is_force ? (1.0 / A) * in.q[g] : in.q[g];
-      return cells::stresslet_integrand(xc[i] - o, q, in.v[g], an.normal(), A, in.mu0, in.lambda);
+      const Vec3 at = in.y ? in.y[g] : xc[i];
+      return cells::stresslet_integrand(at - o, q, in.v[g], an.normal(), A, in.mu0, in.lambda);
     }, reinterpret_cast<Sym3*>(buf));
 
   // reference cell_volume_moments(mesh, x_c, centroid): sum_e tetra_moments.
@@ -222,12 +220,12 @@ int GpuObservables::num_elements() const { return impl_->ne; }
 
 run::CellObservables GpuObservables::summarize(const Vec3* d_X, const Vec3* d_F, const Vec3* d_v,
                                                const double* d_T1, const double* d_T2, int ncells,
-                                               const cells::ObservableScales& k) {
+                                               const cells::ObservableScales& k, const Vec3* d_Y) {
   Impl& p = *impl_;
   if (ncells < 0) throw std::invalid_argument("gpu observables: ncells < 0");
   if (ncells > 0 && (!d_X || !d_F || !d_v || !d_T1 || !d_T2))
     throw std::invalid_argument("gpu observables: null device array");
-  const CellInputs in{d_X, d_F, true, d_v, k.mu0, k.lambda, true, d_T1, d_T2, false, nullptr};
+  const CellInputs in{d_X, d_Y, d_F, true, d_v, k.mu0, k.lambda, true, d_T1, d_T2, false, nullptr};
   const std::vector<ObservableCellSums> r = p.run_cells(in, ncells);
   // reference::summarize_cells's host tail, per cell then over the cells.
   std::vector<Sym3> S(r.size());
@@ -266,7 +264,7 @@ void GpuObservables::cell_stresslets(const std::vector<Vec3>& x, const std::vect
   p.hx.upload(x);
   p.hq.upload(q);
   p.hv.upload(v);
-  const CellInputs in{p.hx.data(), p.hq.data(), false, p.hv.data(), mu0, lambda, false, nullptr, nullptr, false,
+  const CellInputs in{p.hx.data(), nullptr, p.hq.data(), false, p.hv.data(), mu0, lambda, false, nullptr, nullptr, false,
                       nullptr};
   const std::vector<ObservableCellSums> r = p.run_cells(in, nc);
   S.resize(r.size());
@@ -277,7 +275,7 @@ std::vector<cells::VolumeMoments> GpuObservables::cell_volume_moments(const std:
   Impl& p = *impl_;
   const int nc = p.node_cells(x);
   p.hx.upload(x);
-  const CellInputs in{p.hx.data(), nullptr, false, nullptr, 0.0, 0.0, true, nullptr, nullptr, false, nullptr};
+  const CellInputs in{p.hx.data(), nullptr, nullptr, false, nullptr, 0.0, 0.0, true, nullptr, nullptr, false, nullptr};
   const std::vector<ObservableCellSums> r = p.run_cells(in, nc);
   std::vector<cells::VolumeMoments> m(r.size());
   for (std::size_t c = 0; c < r.size(); ++c) m[c] = r[c].m;
@@ -288,7 +286,7 @@ std::vector<cells::EquivalentEllipsoid> GpuObservables::cell_shapes(const std::v
   Impl& p = *impl_;
   const int nc = p.node_cells(x);
   p.hx.upload(x);
-  const CellInputs in{p.hx.data(), nullptr, false, nullptr, 0.0, 0.0, true, nullptr, nullptr, false, nullptr};
+  const CellInputs in{p.hx.data(), nullptr, nullptr, false, nullptr, 0.0, 0.0, true, nullptr, nullptr, false, nullptr};
   const std::vector<ObservableCellSums> r = p.run_cells(in, nc);
   std::vector<cells::EquivalentEllipsoid> e(r.size());
   for (std::size_t c = 0; c < r.size(); ++c) e[c] = cells::equivalent_ellipsoid(r[c].m, r[c].origin);
@@ -318,7 +316,7 @@ std::vector<cells::CellTensions> GpuObservables::cell_mean_tensions(const std::v
   p.ht1.upload(T1);
   p.htb.upload(T_iso);
   p.ha.upload(area);
-  const CellInputs in{nullptr, nullptr, false, nullptr, 0.0, 0.0, false, p.ht1.data(), p.htb.data(), true,
+  const CellInputs in{nullptr, nullptr, nullptr, false, nullptr, 0.0, 0.0, false, p.ht1.data(), p.htb.data(), true,
                       p.ha.data()};
   const std::vector<ObservableCellSums> r = p.run_cells(in, nc);
   std::vector<cells::CellTensions> t(r.size());

@@ -41,8 +41,10 @@ class GpuObservables {
   // velocities (ncells * nn each), d_T1, d_T2 principal tensions (ncells * ne each). Runs on the
   // default stream, downloads the ncells per-cell results (synchronising) and combines them on the
   // host (cells::combine_cells).
+  // d_Y, if not null: where the forces act (reference::summarize_cells's Y, the coupling points).
   run::CellObservables summarize(const Vec3* d_X, const Vec3* d_F, const Vec3* d_v, const double* d_T1,
-                                 const double* d_T2, int ncells, const cells::ObservableScales& k);
+                                 const double* d_T2, int ncells, const cells::ObservableScales& k,
+                                 const Vec3* d_Y = nullptr);
 
   // ---- stages on host vectors (tests): upload, device computation, download. Same arguments and
   // results as the reference functions of the same name.

@@ -48,11 +48,13 @@ void nodal_area_normal(const membrane::MembraneReference& ref, const std::vector
 
 void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<Vec3>& x,
                      const std::vector<Vec3>& q_on_fluid, const std::vector<Vec3>& v, double mu0, double lambda,
-                     std::vector<Sym3>& S) {
+                     std::vector<Sym3>& S, const std::vector<Vec3>* y) {
   const int nn = ref.topology.num_nodes;
   const int nc = count_cells(x.size(), nn, "cell observables: x.size() is not a multiple of the nodes");
   if (q_on_fluid.size() != x.size() || v.size() != x.size())
     throw std::invalid_argument("cell_stresslets: q and v must have one entry per node");
+  if (y && y->size() != x.size()) throw std::invalid_argument("cell_stresslets: y must have one entry per node");
+  const std::vector<Vec3>& at = y ? *y : x;  // where the load acts
   std::vector<double> A;
   std::vector<Vec3> n;
   nodal_area_normal(ref, x, A, n);
@@ -62,7 +64,7 @@ void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<V
     const size_t o = static_cast<size_t>(c) * nn;
     const Vec3 xc = cell_centroid(x.data() + o, nn);
     S[c] = lane_sum<Sym3>(nn, [&](int i) {  // core/lane_sum.hpp order
-      return cells::stresslet_integrand(x[o + i] - xc, q_on_fluid[o + i], v[o + i], n[o + i], A[o + i], mu0, lambda);
+      return cells::stresslet_integrand(at[o + i] - xc, q_on_fluid[o + i], v[o + i], n[o + i], A[o + i], mu0, lambda);
     });
   }
 }
@@ -120,13 +122,13 @@ std::vector<cells::CellTensions> cell_mean_tensions(int num_elements, const std:
 run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
                                      const std::vector<Vec3>& F, const std::vector<Vec3>& v,
                                      const std::vector<double>& T1, const std::vector<double>& T_iso,
-                                     const cells::ObservableScales& k) {
+                                     const cells::ObservableScales& k, const std::vector<Vec3>* Y) {
   std::vector<Vec3> q(F.size()), n;
   std::vector<double> area;
   nodal_area_normal(ref, X, area, n);
   for (std::size_t i = 0; i < F.size(); ++i) q[i] = (1.0 / area[i]) * F[i];  // load per area
   std::vector<Sym3> S;
-  cell_stresslets(ref, X, q, v, k.mu0, k.lambda, S);
+  cell_stresslets(ref, X, q, v, k.mu0, k.lambda, S, Y);
   const auto shapes = cell_shapes(ref.mesh, X);
   std::vector<double> Ae;
   element_areas(ref.mesh, X, Ae);

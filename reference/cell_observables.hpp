@@ -24,10 +24,12 @@ void nodal_area_normal(const membrane::MembraneReference& ref, const std::vector
 
 // Stresslet of every cell, S_c = sum_i stresslet_integrand(x_i - x_c, q_i, v_i, n_i, A_i, mu0, lambda),
 // x_c = node mean (reference::cell_centroid). q = force per area exerted by the membrane on the
-// fluid (MembraneMechanics::nodal_load), v = node velocities. Units: [q][length]^3.
+// fluid (MembraneMechanics::nodal_load), v = node velocities. Units: [q][length]^3. y, if given:
+// the points where the load acts (the retracted coupling points, core/ibm/coupling_point.hpp), so
+// that the load's arm is y_i - x_c; n, A and the contrast term stay on the membrane x.
 void cell_stresslets(const membrane::MembraneReference& ref, const std::vector<Vec3>& x,
                      const std::vector<Vec3>& q_on_fluid, const std::vector<Vec3>& v, double mu0, double lambda,
-                     std::vector<cells::Sym3>& S);
+                     std::vector<cells::Sym3>& S, const std::vector<Vec3>* y = nullptr);
 
 // Equivalent ellipsoid of every cell (exact polyhedral volume moments about the node mean).
 cells::VolumeMoments cell_volume_moments(const membrane::TriMesh& mesh, const Vec3* x, Vec3 origin);
@@ -45,10 +47,11 @@ std::vector<cells::CellTensions> cell_mean_tensions(int num_elements, const std:
 // summary arithmetic is written once): X node positions and F nodal forces on the fluid
 // (lattice units), v node velocities, T1 and T_iso per element [Gs]. mu_sp, N1, N2 from the
 // particle stress of all cells in the box volume V; D, a_max [a0], theta, T1, T_iso are means
-// over the cells in cell order (one cell: that cell's values): cells::combine_cells.
+// over the cells in cell order (one cell: that cell's values): cells::combine_cells. Y: where F
+// acts, if not at X (cell_stresslets' y).
 run::CellObservables summarize_cells(const membrane::MembraneReference& ref, const std::vector<Vec3>& X,
                                      const std::vector<Vec3>& F, const std::vector<Vec3>& v,
                                      const std::vector<double>& T1, const std::vector<double>& T_iso,
-                                     const cells::ObservableScales& k);
+                                     const cells::ObservableScales& k, const std::vector<Vec3>* Y = nullptr);
 
 }  // namespace rbc::reference

@@ -5,6 +5,7 @@
 
 #include "core/ibm/wall_force.hpp"
 #include "reference/cell_observables.hpp"
+#include "reference/coupling_points.hpp"
 #include "reference/ibm_interpolation.hpp"
 #include "reference/membrane_volume.hpp"
 
@@ -30,16 +31,29 @@ void CellSystem::membrane_forces(double x_scale, double F_scale) {
   for (std::size_t i = 0; i < f_.size(); ++i) F_[i] = F_scale * f_[i];
 }
 
+const std::vector<Vec3>& CellSystem::coupling_points_now() {
+  if (settings().retraction == 0.0) return X_;
+  coupling_points(mech_.reference(), X_, settings().retraction, Y_);
+  return Y_;
+}
+
 void CellSystem::spread(FluidSolver& fluid) {
   if (field_.size() != 3 * g_.nodes()) field_.assign(3 * g_.nodes(), 0.0);
-  spreader_->spread(X_, F_, field_, Spreading::Clear::touched);
-  wall_force_ = ibm::direct_wall_force(X_, F_, g_.ny, spreader_->wall_rule(), spreader_->delta_kernel());
+  const std::vector<Vec3>& Y = coupling_points_now();
+  spreader_->spread(Y, F_, field_, Spreading::Clear::touched);
+  wall_force_ = ibm::direct_wall_force(Y, F_, g_.ny, spreader_->wall_rule(), spreader_->delta_kernel());
   fluid.set_force_field(field_);
 }
 
 void CellSystem::move_nodes(FluidSolver& fluid, const WallSpeeds& walls, ibm::NodeIntegrator integrator, double dt) {
   fluid.macroscopic(rho_, u_);
-  advance_markers(u_, g_, walls, integrator, dt, X_, settings().delta_kernel);
+  if (settings().retraction == 0.0) {
+    advance_markers(u_, g_, walls, integrator, dt, X_, settings().delta_kernel);
+    return;
+  }
+  Y1_ = coupling_points_now();  // X + (Phi(Y) - Y), core/ibm/coupling_point.hpp
+  advance_markers(u_, g_, walls, integrator, dt, Y1_, settings().delta_kernel);
+  move_with_coupling_points(Y_, Y1_, X_);
 }
 
 void CellSystem::project_volumes(double x_scale, double X_scale) {
@@ -72,14 +86,15 @@ void CellSystem::rebuild_viscosity(FluidSolver& fluid, IndicatorFrom from) {
 }
 
 run::CellObservables CellSystem::summarize(FluidSolver&, const WallSpeeds& walls, const cells::ObservableScales& k) {
-  std::vector<Vec3> v;
-  interpolate_velocities(u_, g_, walls, X_, v, settings().delta_kernel);  // u_ of the last move_nodes: now
-  return summarize_cells(mech_.reference(), X_, F_, v, mech_.T1(), mech_.T_iso(), k);
+  std::vector<Vec3> v;  // u_ of the last move_nodes: now; at the points the nodes move with
+  const std::vector<Vec3>& Y = coupling_points_now();
+  interpolate_velocities(u_, g_, walls, Y, v, settings().delta_kernel);
+  return summarize_cells(mech_.reference(), X_, F_, v, mech_.T1(), mech_.T_iso(), k, settings().retraction == 0.0 ? nullptr : &Y);
 }
 
 membrane::MembraneSnapshot CellSystem::snapshot(FluidSolver&, const WallSpeeds& walls, double a0) {
   std::vector<Vec3> v;
-  interpolate_velocities(u_, g_, walls, X_, v, settings().delta_kernel);  // as summarize
+  interpolate_velocities(u_, g_, walls, coupling_points_now(), v, settings().delta_kernel);  // as summarize
   return membrane::make_membrane_snapshot(mech_.reference(), mech_.parameters(), a0, X_, std::move(v));
 }
 

@@ -4,7 +4,8 @@
 // the order, the scales and the checkpoint records) written as plain loops -- Skalak or
 // neo-Hookean membrane with bending and volume constraint (reference/membrane_*), the immersed
 // boundary (reference/ibm_*), the interior indicator and tau field (reference/interior_indicator),
-// and the observables (reference/cell_observables).
+// and the observables (reference/cell_observables); with cells.retraction > 0 the immersed
+// boundary acts at retracted coupling points (reference/coupling_points).
 // Lengths: node positions X in lattice units (unwrapped); the membrane mechanics run in a0
 // units (X / a0) with tensions in Gs, so lattice forces are F = f * Gs * a0 (lattice units).
 #include <memory>
@@ -58,11 +59,16 @@ class CellSystem final : public run::CellStepper {
   void load_state(FluidSolver& fluid, std::vector<Vec3> X, std::vector<Vec3> X_ind,
                   std::vector<double> field) override;
 
+  // The points interpolation and spreading use: X_ itself, or with cells.retraction > 0 the
+  // retracted points X - r_d n (core/ibm/coupling_point.hpp), written to Y_.
+  const std::vector<Vec3>& coupling_points_now();
+
   Grid g_;
   MembraneMechanics mech_;
   std::unique_ptr<Spreading> spreader_;  // the scatter, or the fast CPU gather (same bits)
   InteriorIndicator indicator_;
   std::vector<Vec3> X_, X_at_indicator_;  // lattice coordinates
+  std::vector<Vec3> Y_, Y1_;              // coupling points and their update (cells.retraction > 0)
   std::vector<Vec3> x_a0_, f_, F_;        // a0 units; forces [Gs a0] and lattice
   std::vector<double> rho_, u_, field_, tau_;  // the fluid's fields as this backend sees them
   WallExchange wall_force_{};  // the last spread's direct force on the walls (core/ibm/wall_force.hpp)

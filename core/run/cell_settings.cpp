@@ -22,7 +22,8 @@ CellSettings cell_settings(const scene::Scene& s, const LatticeUnits& u) {
           s.volume_constraint,
           node_integrator_of(s.integrator),
           ibm::wall_spreading_of(s.wall_spreading),
-          ibm::delta_kernel_of(s.delta_kernel)};
+          ibm::delta_kernel_of(s.delta_kernel),
+          s.retraction};
 }
 
 }  // namespace rbc::run

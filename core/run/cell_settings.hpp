@@ -2,7 +2,7 @@
 // The scene's settings of the cell stages, read once for every backend (core/run/cell_stepper.hpp):
 // the scales between lattice units and a0 units (docs/method/02-units.md: X = a0 x, F = Gs a0 f),
 // the viscosity contrast and its indicator bound, the volume constraint, the node integrator
-// and the wall rule and delta kernel of the immersed boundary.
+// and the wall rule, delta kernel and coupling-point retraction of the immersed boundary.
 #include <string>
 
 #include "core/cells/suspension_summary.hpp"
@@ -21,6 +21,7 @@ struct CellSettings {
   ibm::NodeIntegrator integrator;
   ibm::WallSpreading wall_rule;
   ibm::DeltaKernel delta_kernel;
+  double retraction;  // r_d of the coupling points [dx] (core/ibm/coupling_point.hpp); 0: at the nodes
 
   double to_a0() const { return 1.0 / a0; }       // x = X / a0
   double force_scale() const { return Gs * a0; }  // F = Gs a0 f [lattice units]

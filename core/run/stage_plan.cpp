@@ -41,7 +41,12 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
     std::string every = "";
     if (s.update_every > 1)
       every = ", cells updated every " + std::to_string(s.update_every) + " fluid steps (and at every sample)";
-    p.run.push_back({"immersed-boundary", std::string(delta) + ", fixed-point spreading (" + s.wall_spreading +
+    std::string at = "";
+    if (s.retraction > 0) {
+      std::snprintf(b, sizeof b, ", at coupling points retracted %g dx inward", s.retraction);
+      at = b;
+    }
+    p.run.push_back({"immersed-boundary", std::string(delta) + at + ", fixed-point spreading (" + s.wall_spreading +
                                               " at the walls), " + s.integrator + " node update" + every});
     if (contrast) {
       std::snprintf(b, sizeof b, "lambda = %g, tau1 = %g, indicator rebuilt every %g dx of motion", s.lambda, u.tau1,

@@ -26,6 +26,7 @@ struct Scene {
   int count = 0;
   double phi = 0;
   std::string wall_spreading = "adjoint";  // "adjoint" or "mirror" (core/ibm/marker_stencil.hpp)
+  double retraction = 0.0;                 // coupling points X - r_d n [dx] (core/ibm/coupling_point.hpp)
   std::string delta_kernel = "cosine4";    // "cosine4", "peskin4" or "roma3" (core/ibm/delta_kernel.hpp)
   std::string placement = "lattice";  // several cells: "lattice" or "random" (core/cells/random_packing.hpp)
   int seed = 1;                      // the random placement's seed

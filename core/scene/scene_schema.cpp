@@ -69,6 +69,10 @@ std::vector<KeySpec> build() {
            "immersed-boundary delta function: the paper's cosine kernel, Peskin's 4-point kernel of zero first "
            "moment, which stops a fine membrane's swing in steady shear (docs/stability.md, decision 49), or Roma's "
            "3-point kernel, one spacing narrower (docs/method/03-immersed-boundary.md, decision 54)"),
+      real("cells", "retraction", &Scene::retraction, "dx", "0.0", 0, false, 1, false,
+           "immersed boundary at points retracted by this distance along the inward normal, against the "
+           "kernel's effective size (Breugem 2012; docs/method/03-immersed-boundary.md, decision 55); 0 = at "
+           "the membrane nodes, the paper's method"),
       text("cells", "placement", &Scene::placement, "\"lattice\"", {"lattice", "random"},
            "several cells: parallel cells on a regular lattice, or random positions and orientations packed by "
            "Monte-Carlo compression (docs/method/08-dense-packing.md); both keep 2 dx between membranes"),

@@ -130,6 +130,18 @@ LatticeUnits derive_units(const scene::Scene& s) {
          " lambda = 5, a0 = 4; docs/rheology-accuracy.md sec. 1); BGK at fluid.tau0 = 1 or TRT at fluid.Lambda = 0.1875 keeps it";
     u.warnings.push_back(w.str());
   }
+  if (s.has_cells() && s.retraction > 0 && s.shape != "sphere") {
+    // The biconcave cell's centre is 0.2072 a0 thick (core/membrane/evans_fung.hpp), rbc_thin's
+    // 0.2072 x 0.5/0.656 a0: there both faces' coupling points move toward each other by r_d.
+    const double centre = (s.shape == "rbc_thin" ? 0.2072 * 0.5 / 0.656 : 0.2072) * u.a0;
+    if (2 * s.retraction >= centre) {
+      std::ostringstream w;
+      w << "cells.retraction = " << s.retraction << " dx: the two faces' coupling points cross at the cell's centre, "
+        << "which is " << centre << " dx thick (cells.shape = \"" << s.shape << "\", domain.a0_nodes = " << u.a0
+        << "); keep 2 r_d below it (decision 55)";
+      u.warnings.push_back(w.str());
+    }
+  }
   if (u.sample_every < 1.0) {
     o << (s.oscillatory() ? "scene key shear.samples_per_period = " + std::to_string(s.samples_per_period)
                           : "scene key shear.sample_interval = " + std::to_string(s.sample_interval))

@@ -191,6 +191,14 @@ TEST(GpuCoupled, RbcSaosSceneWithRomaKernelTimeSeriesAgree) {
   compare_runs(kRbc, "rbc_saos_roma3", kRbcLong + std::vector<std::string>{"cells.delta_kernel=roma3"});
 }
 
+// Retracted coupling points (cells.retraction, core/ibm/coupling_point.hpp): the normals, the
+// spreading and interpolation at Y, the node carried by its point's move, and the stresslet's arm
+// at Y, with the viscosity contrast's indicator on X.
+TEST(GpuCoupled, RbcSaosSceneWithRetractionTimeSeriesAgree) {
+  RBC_REQUIRE_GPU();
+  compare_runs(kRbc, "rbc_saos_retraction", kRbcLong + std::vector<std::string>{"cells.retraction=0.5"});
+}
+
 // gpu.precision = "fp32" (core/lbm/population_storage.hpp) against the FP64 reference: the cost
 // in accuracy of storing f_i - w_i as floats, on the capsule's D and the RBC's mu_sp. Bound: a
 // stored deviation keeps 2^-24 = 6e-8 of itself; over these 2,016 steps such roundings add up

@@ -21,8 +21,10 @@
 #include "core/membrane/icosphere.hpp"
 #include "core/membrane/membrane_reference.hpp"
 #include "gpu/device_buffer.hpp"
+#include "gpu/gpu_coupling_points.hpp"
 #include "gpu/gpu_observables.hpp"
 #include "reference/cell_observables.hpp"
+#include "reference/coupling_points.hpp"
 #include "reference/membrane_volume.hpp"
 #include "verification/gpu/gpu_test_util.hpp"
 #include "verification/gpu/ulp.hpp"
@@ -262,9 +264,17 @@ TEST(GpuObservables, SummarizeIsSummarizeCells) {
     dv.upload(s.v);
     dT1.upload(s.T1);
     dT2.upload(s.T2);
-    const run::CellObservables og = gpu.summarize(dX.data(), dF.data(), dv.data(), dT1.data(), dT2.data(), nc, k);
-    const run::CellObservables orf = reference::summarize_cells(ref, s.x, s.F, s.v, s.T1, iso(s.T1, s.T2), k);
-    const std::string what = label(m, nc);
+    // the forces' arms at retracted points Y (cells.retraction) in every other case
+    const bool at_Y = (nc + static_cast<int>(m.name.size())) % 2 == 1;
+    std::vector<Vec3> Y;
+    reference::coupling_points(ref, s.x, 0.3, Y);
+    gpu::DeviceBuffer<Vec3> dY;
+    dY.upload(Y);
+    const run::CellObservables og = gpu.summarize(dX.data(), dF.data(), dv.data(), dT1.data(), dT2.data(), nc, k,
+                                                  at_Y ? dY.data() : nullptr);
+    const run::CellObservables orf =
+        reference::summarize_cells(ref, s.x, s.F, s.v, s.T1, iso(s.T1, s.T2), k, at_Y ? &Y : nullptr);
+    const std::string what = label(m, nc) + (at_Y ? ", arms at Y" : "");
     // Compared by group, each relative to its own scale: the rheology (one particle stress),
     // then each mean over the cells.
     expect_agree({og.mu_sp, og.N1, og.N2}, {orf.mu_sp, orf.N1, orf.N2}, what + " mu_sp, N1, N2", w);
@@ -274,6 +284,31 @@ TEST(GpuObservables, SummarizeIsSummarizeCells) {
     expect_agree({og.T1, og.T_iso}, {orf.T1, orf.T_iso}, what + " T1, T_iso", w);
   });
   w.print("summarize");
+}
+
+// Retracted coupling points Y = X - r_d n (core/ibm/coupling_point.hpp) and the node carried by
+// its point's move, against reference/coupling_points.cpp.
+TEST(GpuObservables, CouplingPointsAreTheReferences) {
+  RBC_REQUIRE_GPU();
+  Worst w;
+  for_each_case(606u, [&](const MeshCase& m, const membrane::MembraneReference& ref, gpu::GpuObservables&, int nc,
+                         const State& s) {
+    const gpu::GpuCouplingPoints gpu(ref);
+    const std::string what = label(m, nc);
+    std::vector<Vec3> Yr, X1r = s.x;
+    reference::coupling_points(ref, s.x, 0.65, Yr);
+    expect_agree(flat(gpu.points(s.x, 0.65)), flat(Yr), what + " coupling points", w);
+    reference::move_with_coupling_points(Yr, s.v, X1r);  // any Y1: the velocities stand in
+    gpu::DeviceBuffer<Vec3> dY0, dY1, dX;
+    dY0.upload(Yr);
+    dY1.upload(s.v);
+    dX.upload(s.x);
+    gpu::GpuCouplingPoints::move_with(dY0.data(), dY1.data(), static_cast<int>(s.x.size()), dX.data());
+    std::vector<Vec3> X1g;
+    dX.download(X1g);
+    expect_agree(flat(X1g), flat(X1r), what + " moved nodes", w);
+  });
+  w.print("coupling points");
 }
 
 TEST(GpuObservables, SummarizeNoCells) {

@@ -313,6 +313,26 @@ TEST(Units, ViscosityContrastWarnsAtLargeLambda) {
   EXPECT_FALSE(warned("tau0 = 2.0\ncollision = \"trt\"\nLambda = 4.5", 1.0));  // no contrast: sec. 9's lambda = 1 runs
 }
 
+// cells.retraction (decision 55): on a biconcave cell the two faces' coupling points move toward
+// each other, and they cross where 2 r_d reaches the centre's thickness, 0.2072 a0
+// (core/membrane/evans_fung.hpp): 0.83 dx at a0 = 4, 3.3 dx at a0 = 16. A sphere has no such place.
+TEST(Units, RetractionWarnsWhereTheCellsFacesCross) {
+  auto warned = [](int a0, const std::string& shape, double r_d) {
+    const LatticeUnits u = derive_units(scene::load_scene_text(
+        "[domain]\na0_nodes = " + std::to_string(a0) + "\n[cells]\ncount = 1\nshape = \"" + shape +
+            "\"\nmesh_level = 2\nretraction = " + std::to_string(r_d) + "\n",
+        "t"));
+    for (const auto& w : u.warnings)
+      if (w.find("cells.retraction") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(warned(4, "rbc", 0.65));     // 1.3 dx against 0.83
+  EXPECT_FALSE(warned(16, "rbc", 0.65));   // against 3.3
+  EXPECT_TRUE(warned(8, "rbc_thin", 0.65));  // 1.3 dx against 1.26
+  EXPECT_FALSE(warned(4, "sphere", 0.65));
+  EXPECT_FALSE(warned(4, "rbc", 0.0));
+}
+
 // cells.update_every = k (core/run/cell_update_cycle.hpp): the membrane moves once per k fluid
 // steps, so the explicit coupling's numbers are those of a step k dt: Sigma and Sigma nu0 both
 // scale by k. The default scene (Sigma 32.7) ran at k = 1 and diverged at k = 2 (Sigma 65.4, at
