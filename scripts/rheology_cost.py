@@ -44,6 +44,7 @@ def run_row(d, exe):
     sim = {"amp": r["amp"], "delta": r["delta_seen"], "eta_p": seen.real, "eta_pp": -seen.imag}
     row = {"run": r["run"], "Ca0": r["Ca0"], "lambda": r["lambda"], "collision": lat.get("collision", "bgk"), "Lambda": sc["fluid"].get("Lambda", ""),
            "a0_nodes": lat["a0_nodes"], "tau0": lat["tau0"], "mesh_level": sc["cells"].get("mesh_level", 4),
+           "delta_kernel": sc["cells"].get("delta_kernel", "cosine4"), "retraction": float(sc["cells"].get("retraction", 0.0)),
            "f_in": r["f_in"], "Re": r["Re"], "phi": r["phi"], "steps": j["steps"], "threads": j.get("threads", ""),
            "wall_seconds": j["wall_seconds"], "seconds_per_strain": j["wall_seconds"] / t_end}
     for q, _ in QUANTITIES:
@@ -67,7 +68,13 @@ def pareto(rows, q):
 
 def label(r):
     col = "BGK" if r["collision"] == "bgk" else f"TRT L={float(r['Lambda']):g}"
-    return f"{col} a0={r['a0_nodes']} tau0={r['tau0']:g}"
+    return f"{col} a0={r['a0_nodes']} tau0={r['tau0']:g}" + variant(r)
+
+
+def variant(r):
+    """The immersed boundary's options, where they differ from the paper's (docs/scenes.md)."""
+    out = "" if r.get("delta_kernel", "cosine4") == "cosine4" else f" {r['delta_kernel']}"
+    return out + (f" r_d={r['retraction']:g}" if r.get("retraction") else "")
 
 
 def plot(rows, fronts, path):
@@ -81,8 +88,10 @@ def plot(rows, fronts, path):
             trt = r["collision"] == "trt"
             lam = float(r["Lambda"]) if trt else None
             m = ("^" if r["tau0"] < 1.5 else "D") if trt and lam > 1 else ("v" if trt else ("o" if r["tau0"] < 1.5 else "s"))
+            if variant(r):
+                m = "*"
             c = {4: "tab:blue", 6: "tab:orange", 8: "tab:green", 12: "tab:red", 16: "tab:purple"}.get(r["a0_nodes"], "k")
-            lab = (f"TRT L={lam:g}" if trt else "BGK") + f" tau0={r['tau0']:g}"
+            lab = (f"TRT L={lam:g}" if trt else "BGK") + f" tau0={r['tau0']:g}" + variant(r)
             ax.loglog(r["seconds_per_strain"], max(r[f"err_{q}"], 1e-5), m, color=c, mfc=c if trt else "none",
                       label=None if lab in styles.get(q, set()) else lab)
             styles.setdefault(q, set()).add(lab)
