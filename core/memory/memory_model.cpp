@@ -18,6 +18,8 @@
 //       touched_, previous_        2 x 8 B per node in the cells' boxes (lambda != 1)
 //     membrane (reference/membrane_forces.hpp)   element_f_, element_energy_, lambda1_, lambda2_,
 //       T1_, T2_: 112 B/element; edge_f_, edge_energy_, theta_ (kb > 0): 112 B/edge
+//     coupling points (reference/coupling_points.cpp, cells.retraction > 0): Y_, Y1_ 48 B per
+//       membrane node, and the nodal normals' areas, normals (32 B) and area vectors (24 B/element)
 //     spreading, reference scatter (reference/ibm_spreading.hpp): sum_ 24 + hit_ 1 B/node,
 //       in_bin_ 4 B/bin, touched_ 8 B per written node, counted 1.5 times (its capacity lies
 //       between once and twice its size)
@@ -134,6 +136,7 @@ MemoryCounts memory_counts(const scene::Scene& s, const LatticeUnits& u) {
   c.viscosity_contrast = s.lambda != 1.0;
   c.bending = s.kb > 0;
   c.vtk_force = s.vtk && s.vtk_force;
+  c.retraction = c.cells > 0 && s.retraction > 0;
   c.samples = std::ceil(u.sample_every - 1e-9) <= static_cast<double>(u.total_steps - 1);  // a row is written
   // Nodes one spreading writes: each marker's 4^3 stencil swept over the membrane, a shell of the
   // membrane's area times the mean width of a 4-node cube (3/2 x 4 = 6 nodes).
@@ -192,6 +195,7 @@ MemoryEstimate host_memory_estimate(const MemoryCounts& c, const std::string& ba
                       : 1.5 * 8 * c.spread_nodes;    // touched_ (capacity between 1 and 2 times)
     per_cells += 112 * E + (c.bending ? 112 * D : 0);  // element and edge arrays
     if (c.viscosity_contrast) per_cells += 2 * 8 * c.indicator_nodes;
+    if (c.retraction) per_cells += (2 * 24 + 32) * M + 24 * E;  // Y_, Y1_; the normals' areas, normals, area vectors
   }
   loop.lattice += N * per_node;
   loop.cells = per_cells;
@@ -218,11 +222,12 @@ MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& 
   // cudaMemGetInfo on an H100 (docs/gpu.md, "Memory"): 304.6 B per lattice node for the fluid,
   // its two lattices of 19 populations (304 B in FP64) and 0.6 B of wall momenta and rows; with
   // cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 455.5 B per membrane
-  // node with the tiled spreading (the sorted gather adds 1,951 B). FP32 storage halves the
+  // node with the tiled spreading (the sorted gather adds 1,951 B; the coupling points of
+  // cells.retraction 48 B, gpu/device_cell_system.cu's Y and Y1). FP32 storage halves the
   // populations (152 B per node; the rest is unchanged).
   const double per_node = 2 * kQ * c.population_bytes + 0.6 + (c.cells > 0 ? 48.0 : 0.0) +
                           (c.viscosity_contrast ? 8.0 : 0.0);
-  const double per_marker = spreading == "gather" ? 455.5 + 1951.0 : 455.5;
+  const double per_marker = (spreading == "gather" ? 455.5 + 1951.0 : 455.5) + (c.retraction ? 48.0 : 0.0);  // Y, Y1
   const Phase p{"time loop", per_node * c.lattice_nodes, per_marker * c.markers(), 0};
   return estimate_of({p}, c, "gpu", true);
 }

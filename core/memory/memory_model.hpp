@@ -31,6 +31,7 @@ struct MemoryCounts {
   bool vtk = false, checkpoints = false;  // output.vtk; output.checkpoint_interval > 0
   bool vtk_force = false;                 // cells with output.vtk and output.vtk_force: F in each .vti
   int population_bytes = 8;               // --backend gpu's storage: 8, or 4 with gpu.precision = "fp32"
+  bool retraction = false;                // cells with cells.retraction > 0: the coupling points
   double markers() const { return static_cast<double>(cells) * nodes_per_cell; }
 };
 MemoryCounts memory_counts(const scene::Scene& s, const LatticeUnits& u);

@@ -108,6 +108,27 @@ TEST(MemoryModel, BgkAndTrtNeedTheSameMemory) {
                    memory::device_memory_estimate(trt, derive_units(trt)).total);
 }
 
+// cells.retraction > 0 adds the coupling points Y and their update (48 B per membrane node on every
+// backend) and, on the host, the nodal normals computed for them: areas and normals (32 B per
+// node) and element area vectors (24 B per element; core/memory/memory_model.cpp).
+TEST(MemoryModel, RetractionAddsTheCouplingPoints) {
+  const std::string cells = "[domain]\na0_nodes = 8\n[cells]\ncount = 3\nmesh_level = 3\n";
+  const auto at_X = scene::load_scene_text(cells, "at_X");
+  const auto at_Y = scene::load_scene_text(cells + "retraction = 0.5\n", "at_Y");
+  const memory::MemoryCounts c = memory::memory_counts(at_Y, derive_units(at_Y));
+  ASSERT_TRUE(c.retraction);
+  EXPECT_FALSE(memory::memory_counts(at_X, derive_units(at_X)).retraction);
+  const double M = c.markers(), E = 3.0 * c.elements_per_cell;
+  for (const char* backend : {"cpu", "reference"})
+    EXPECT_DOUBLE_EQ(memory::host_memory_estimate(at_Y, derive_units(at_Y), backend).total -
+                         memory::host_memory_estimate(at_X, derive_units(at_X), backend).total,
+                     80.0 * M + 24.0 * E)
+        << backend;
+  EXPECT_DOUBLE_EQ(memory::device_memory_estimate(at_Y, derive_units(at_Y)).total -
+                       memory::device_memory_estimate(at_X, derive_units(at_X)).total,
+                   48.0 * M);
+}
+
 // The device keeps the bytes cudaMemGetInfo measured on an H100 (docs/gpu.md, "Memory"): 304.6 B
 // per lattice node cell-free (152.6 with FP32 storage: 19 x 2 x 4 + 0.6); the paper's phi = 0.41
 // scene (877 thin RBCs at a0 = 16) the measured 4.80 GB, to 3 digits. `rbcrheo info` prints it.
