@@ -90,12 +90,13 @@ TEST(CouplingPoints, NodesFollowTheirPointsDisplacement) {
 }
 
 // The nearly rigid capsule of data/validation/capsule_retraction.cases (Skalak C = 1, Ca0 = 0.01,
-// a0 = 6, level 3, BGK tau0 = 1, box 6 x 8 x 8 a0), mu_sp/phi over strain (3, 4]. Without the
-// retraction it is 3.505 (+37% over Einstein plus the box's 2%, docs/accuracy.md sections 3 and
-// 4); at r_d = 0.65 dx (the rigid sphere's effective offset c, docs/rheology-accuracy.md) it is
-// 2.605 (+2.1%), and 2.562 at a0 = 8. Bound: Einstein's 2.5 plus the box's 2% (2.55), within the
-// 5% target of docs/accuracy.md; fails if the retraction or the stresslet's arm at Y is lost
-// (both move it by 10% or more).
+// a0 = 6, level 3, TRT Lambda = 3/16 at tau0 = 2, a third of BGK's steps; box 6 x 8 x 8 a0),
+// mu_sp/phi over strain (3, 4]. Without the retraction it is 3.541 (+39% over Einstein plus the
+// box's 2%, docs/accuracy.md sections 3, 4 and 8); at r_d = 0.65 dx (the rigid sphere's effective
+// offset c, docs/rheology-accuracy.md) it is 2.635 (+3.3%; BGK at tau0 = 1: 2.605, and 2.562 at
+// a0 = 8). Bound: Einstein's 2.5 plus the box's 2% (2.55), within the 5% target of
+// docs/accuracy.md; fails if the retraction or the stresslet's arm at Y is lost (both move it by
+// 10% or more).
 TEST(Retraction, NearlyRigidSphereViscosityWithinFivePercentOfEinstein) {
   const char* text = R"(
 [domain]
@@ -105,7 +106,8 @@ Lx = 6.0
 Lz = 8.0
 [fluid]
 Re = 0.2
-tau0 = 1.0
+tau0 = 2.0
+collision = "trt"
 [shear]
 mode = "steady"
 t_end = 4.0
@@ -140,6 +142,6 @@ vtk = false
     if (time[i] > 3.0) sum += mu[i], ++n;
   ASSERT_GT(n, 0);
   const double phi = 4.0 * M_PI / 3.0 / (6.0 * 8.0 * 8.0), ratio = sum / n / phi;
-  std::printf("a0 = 6, r_d = 0.65: mu_sp/phi = %.4f (Einstein + box 2.55: %+.1f%%)\n", ratio, 100 * (ratio / 2.55 - 1));
+  std::printf("a0 = 6, TRT tau0 = 2, r_d = 0.65: mu_sp/phi = %.4f (Einstein + box 2.55: %+.1f%%)\n", ratio, 100 * (ratio / 2.55 - 1));
   EXPECT_NEAR(ratio / 2.55, 1.0, 0.05);
 }
