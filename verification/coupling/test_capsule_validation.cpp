@@ -14,8 +14,7 @@
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
-#include "reference/cell_system.hpp"
-#include "reference/lbm_solver.hpp"
+#include "verification/coupling/reference_run.hpp"
 
 using namespace rbc;
 
@@ -60,15 +59,9 @@ kb = 0.0
 vtk = false
 )",
                 a0, f.H, f.Lx, f.Lz, f.Re, f.tau0, t_end, level, law.c_str(), Ca0);
-  omp_set_num_threads(2);
-  const auto s = scene::load_scene_text(text, "capsule");
-  const auto u = derive_units(s);
-  reference::LbmSolver solver(u.grid, u.tau0);
-  run::initialise_at_rest(solver);
-  reference::CellSystem cells(s, u);
   const std::string dir = testing::TempDir() + "capsule_validation_" + std::to_string(a0) + "_" + law + "_tau" +
                           std::to_string(f.tau0);
-  const run::RunResult r = run::run_scene(s, u, solver, {dir, 2, false}, &cells);
+  const run::RunResult r = test::run_reference_scene(text, "capsule", dir);
   return {r.last.taylor_D, r.last.theta / M_PI};
 }
 

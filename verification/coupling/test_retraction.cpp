@@ -3,7 +3,6 @@
 // sphere's mu_sp/phi against Einstein's 2.5, which is what the retraction is for
 // (docs/rheology-accuracy.md section 1; data/validation/capsule_retraction.csv).
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -13,12 +12,8 @@
 #include "core/analysis/csv_table.hpp"
 #include "core/membrane/icosphere.hpp"
 #include "core/membrane/membrane_reference.hpp"
-#include "core/run/run_driver.hpp"
-#include "core/scene/scene.hpp"
-#include "core/scene/units.hpp"
-#include "reference/cell_system.hpp"
 #include "reference/coupling_points.hpp"
-#include "reference/lbm_solver.hpp"
+#include "verification/coupling/reference_run.hpp"
 
 using namespace rbc;
 
@@ -125,14 +120,8 @@ retraction = 0.65
 [output]
 vtk = false
 )";
-  omp_set_num_threads(2);
-  const auto s = scene::load_scene_text(text, "rigid_retraction");
-  const auto u = derive_units(s);
-  reference::LbmSolver solver(u.grid, u.tau0);
-  run::initialise_at_rest(solver);
-  reference::CellSystem cells(s, u);
   const std::string dir = testing::TempDir() + "retraction_rigid_a6";
-  run::run_scene(s, u, solver, {dir, 2, false}, &cells);
+  test::run_reference_scene(text, "rigid_retraction", dir);
   const auto t = analysis::CsvTable::read(dir + "/timeseries.csv");
   const std::vector<double>& time = t.column("t");
   const std::vector<double>& mu = t.column("mu_sp");
