@@ -218,7 +218,7 @@ void GpuInteriorIndicator::update(const Vec3* d_X, int nc, double tau0, double l
     b.cx0 = first_column(r[0]), b.cx1 = last_column(r[3]);
     b.cz0 = first_column(r[2]), b.cz1 = last_column(r[5]);
     if (b.ncx() > g.nx || b.ncz() > g.nz)
-      throw std::invalid_argument("interior indicator: a cell is wider than the periodic box in x or z");
+      throw std::domain_error("interior indicator: a cell spans more than the periodic box in x or z (its membrane has diverged)");
     b.y0 = std::max(0, static_cast<int>(std::floor(r[1])));
     b.y1 = std::min(g.ny - 1, static_cast<int>(std::ceil(r[4])) - 1);
   }

@@ -43,7 +43,7 @@ void InteriorIndicator::add_cell(const membrane::TriMesh& mesh, const Vec3* x) {
   const int cz0 = first_column(lo.z), cz1 = last_column(hi.z);
   const int ncx = cx1 - cx0 + 1, ncz = cz1 - cz0 + 1;
   if (ncx > grid_.nx || ncz > grid_.nz)
-    throw std::invalid_argument("interior indicator: a cell is wider than the periodic box in x or z");
+    throw std::domain_error("interior indicator: a cell spans more than the periodic box in x or z (its membrane has diverged)");
   const int y0 = std::max(0, static_cast<int>(std::floor(lo.y)));
   const int y1 = std::min(grid_.ny - 1, static_cast<int>(std::ceil(hi.y)) - 1);
   if (ncx <= 0 || ncz <= 0 || y1 < y0) return;

@@ -24,8 +24,9 @@ class InteriorIndicator {
   explicit InteriorIndicator(Grid grid);
 
   // Rebuild from all cells in x (x.size() / mesh.num_nodes() cells, unwrapped lattice coordinates).
-  // Nodes written by the previous update are reset to 0 first. Throws std::invalid_argument if a
-  // cell's box is wider than the periodic box in x or z.
+  // Nodes written by the previous update are reset to 0 first. Throws std::domain_error if a
+  // cell's box is wider than the periodic box in x or z: the scene's checks exclude that for a
+  // valid placement, so a run meets it only when a membrane has diverged.
   void update(const membrane::TriMesh& mesh, const std::vector<Vec3>& x);
 
   const Grid& grid() const { return grid_; }

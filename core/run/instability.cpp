@@ -22,8 +22,9 @@ std::string instability_message(const std::string& what, double t, long long ste
   o << "numerical instability at t = " << t << " (step " << step << "): " << what
     << (what.find(' ') == std::string::npos ? " is not finite" : "")
     << ". The usual cause is a membrane too stiff for the explicit coupling: keep the membrane "
-       "stability number K dt/(mu0 h) that `rbcrheo info` prints below about 46 (raise cells.Ca0 or "
-       "domain.a0_nodes, lower fluid.Re, or coarsen cells.mesh_level; docs/stability.md). "
+       "stability number K dt/(mu0 h) and the coupling number that `rbcrheo info` prints within the "
+       "limits it names, about 46 and 7.7 (1.85 with cells.delta_kernel = \"roma3\"): raise cells.Ca0 or "
+       "domain.a0_nodes, lower fluid.Re or fluid.tau0, or coarsen cells.mesh_level; docs/stability.md. "
        "timeseries.csv keeps the rows up to here; no summary.json is written.";
   return o.str();
 }

@@ -166,15 +166,15 @@ RunResult run_scene(const scene::Scene& s, const LatticeUnits& u, FluidSolver& s
     const bool vtk_due = s.vtk && next_vtk > 0 && n + 1 >= next_vtk;
     const bool checkpoint_due = st.next_checkpoint > 0 && n + 1 >= st.next_checkpoint && n + 1 < u.total_steps;
     if (cells && cycle.ends_after(n, sample_next || vtk_due || n + 1 == u.total_steps)) {  // nodes move with the fluid of t_{n+1}; viscosity follows
-      try {
+      try {  // a marker not finite or beyond a wall, or a cell wider than the box: diverged
         cells->advect(solver, shear.walls(n + 1.0), cycle.close_after(n));
-      } catch (const std::domain_error& e) {  // a marker not finite or beyond a wall
+        clock.lap(PhaseClock::kNodeUpdate);
+        cells->update_viscosity(solver);
+        clock.lap(PhaseClock::kViscosity);
+      } catch (const std::domain_error& e) {
         ts_file->flush();
         throw std::runtime_error(instability_message(e.what(), strain_at(n + 1), n + 1));
       }
-      clock.lap(PhaseClock::kNodeUpdate);
-      cells->update_viscosity(solver);
-      clock.lap(PhaseClock::kViscosity);
     }
     const double t_int = strain_at(n + 1);  // fields are at integer time n + 1
     if (sample && window.periods > 0 && t_int >= window.t_from) {

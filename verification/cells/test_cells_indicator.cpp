@@ -136,7 +136,7 @@ TEST(InteriorIndicator, PeriodicWrapWallClipAndReset) {
   i2.update(a, two);
   EXPECT_NEAR(total(i2.field()) / (2 * V), 1.0, kQuad / (R * R));
   EXPECT_EQ(i2.field()[g.index(12, 0, 14)], 0.0);
-  EXPECT_THROW(i2.update(sphere_at(3, 13.0, {10, 10, 10}), sphere_at(3, 13.0, {10, 10, 10}).x), std::invalid_argument);
+  EXPECT_THROW(i2.update(sphere_at(3, 13.0, {10, 10, 10}), sphere_at(3, 13.0, {10, 10, 10}).x), std::domain_error);
 }
 
 TEST(ViscosityContrast, RelaxationTimeFieldAndStaleness) {

@@ -186,9 +186,11 @@ TEST(GpuCoupled, RbcSaosSceneWithPeskinKernelTimeSeriesAgree) {
 
 // Roma's 3-point kernel (cells.delta_kernel = "roma3"): its weights, and the fixed-point scale's
 // larger bound (max_weight 2/3, core/ibm/delta_kernel.hpp), which the device's scale must share.
+// Skalak C = 10: the small RBC's C = 100 gives a coupling number of 5.4, beyond the 1.85 this
+// kernel is stable at (docs/stability.md), and both backends diverge; C = 10 gives 0.57.
 TEST(GpuCoupled, RbcSaosSceneWithRomaKernelTimeSeriesAgree) {
   RBC_REQUIRE_GPU();
-  compare_runs(kRbc, "rbc_saos_roma3", kRbcLong + std::vector<std::string>{"cells.delta_kernel=roma3"});
+  compare_runs(kRbc, "rbc_saos_roma3", kRbcLong + std::vector<std::string>{"cells.delta_kernel=roma3", "cells.C=10"});
 }
 
 // Retracted coupling points (cells.retraction, core/ibm/coupling_point.hpp): the normals, the

@@ -157,6 +157,28 @@ TEST(Cli, DivergingRunStopsWithAnInstabilityMessage) {
   fs::remove_all(dir);
 }
 
+// A cell that diverges so fast that no marker reaches a wall first grows wider than the periodic
+// box, which the viscosity indicator meets when it is rebuilt: the same instability message. The
+// case: the paper's RBC (lambda = 5) at a0 = 4 with Roma's 3-point kernel, coupling number
+// Sigma nu0 = 5.4 against the 1.85 measured stable for that kernel (docs/stability.md).
+TEST(Cli, CellWiderThanTheBoxIsAnInstability) {
+  const fs::path dir = fs::temp_directory_path() / "rbcrheo_cli_diverge_wide";
+  fs::remove_all(dir);
+  std::string out;
+  EXPECT_EQ(run(std::string("run ") + RBC_SOURCE_DIR + "/data/scenes/rbc_saos.toml --set domain.a0_nodes=4 "
+                    "--set cells.mesh_level=2 --set domain.H=4 --set domain.Lx=3 --set domain.Lz=3 "
+                    "--set shear.f_in=0.5 --set shear.t_end=1 --set cells.tilt=30 --set cells.delta_kernel=roma3 "
+                    "--quiet --out " + dir.string(),
+                &out),
+            1)
+      << out;
+  EXPECT_NE(out.find("numerical instability at t = "), std::string::npos) << out;
+  EXPECT_NE(out.find("spans more than the periodic box"), std::string::npos) << out;
+  EXPECT_NE(out.find("coupling number"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  fs::remove_all(dir);
+}
+
 // Every field summary.json writes is listed in docs/run-directory.md (as `name`): an oscillatory
 // run with a cell (rheology, wall_layer, last_cell_observables, phase_seconds) and a cell-free
 // one (wall_stress_fit), each over 6 periods at f_in = 2.
