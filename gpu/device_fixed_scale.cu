@@ -42,6 +42,9 @@ DeviceFixedScale::DeviceFixedScale(const Grid& g) : g_(g) {
   most_.resize(2);
   RBC_CUDA_CHECK(cudaMemset(most_.data(), 0, 2 * sizeof(unsigned long long)));
   scale_.resize(1);
+  // The device writes FixedScale member by member; zero its padding too, so that a download copies
+  // only initialised bytes (compute-sanitizer initcheck, docs/reliability.md).
+  RBC_CUDA_CHECK(cudaMemset(scale_.data(), 0, sizeof(ibm::FixedScale)));
 }
 
 void DeviceFixedScale::compute(const Vec3* d_X, const Vec3* d_F, int M) {

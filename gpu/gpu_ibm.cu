@@ -234,9 +234,10 @@ std::vector<std::size_t> GpuImmersedBoundary::touched_nodes() const {
   if (!d_->touched_valid) return out;
   int T = 0;
   RBC_CUDA_CHECK(cudaMemcpy(&T, d_->T.data(), sizeof(int), cudaMemcpyDeviceToHost));
-  std::vector<std::uint32_t> nodes;
-  d_->node.download(nodes);
-  out.assign(nodes.begin(), nodes.begin() + T);
+  std::vector<std::uint32_t> nodes(static_cast<std::size_t>(T));  // only the T written (initcheck)
+  if (T > 0)
+    RBC_CUDA_CHECK(cudaMemcpy(nodes.data(), d_->node.data(), nodes.size() * sizeof(std::uint32_t), cudaMemcpyDeviceToHost));
+  out.assign(nodes.begin(), nodes.end());
   return out;
 }
 

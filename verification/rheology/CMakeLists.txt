@@ -32,3 +32,11 @@ foreach(t TheorySplitAddsUpAndHasItsLimits RecoversKnownPhasors RunWithoutTheCol
                                                   StressletSplit.test${t})
   set_tests_properties(StressletSplitScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
 endforeach()
+
+# scripts/rbc_resolution.py (docs/rheology-accuracy.md sec. 1): the two-point extrapolation in 1/a0 over the
+# fine-mesh runs, on rows made from a known limit. Quick.
+foreach(t RecoversAKnownLimit NoFitFromOneResolution)
+  add_test(NAME RbcResolutionScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rbc_resolution_script.py
+                                                 RbcResolution.test${t})
+  set_tests_properties(RbcResolutionScript.${t} PROPERTIES LABELS quick TIMEOUT 60)
+endforeach()
