@@ -7,7 +7,7 @@
 // Timing: CUDA events around 20 steps after 10 warm-up steps, median of 15 repeats.
 // Launch shapes (gpu/lbm_kernels.cuh LaunchShape): the FP32-storage step with fewer registers
 // (more blocks per SM) or two nodes per thread, the candidates for its latency bound (docs/gpu.md
-// "FP32 storage"); each is checked bit for bit against the solver's shape before it is timed.
+// "FP32 storage"); each is checked bit for bit against the default shape 128/-/1 before it is timed.
 #include <benchmark/benchmark.h>
 #include <cuda_runtime.h>
 
@@ -75,7 +75,7 @@ void run_lbm(benchmark::State& st, const std::string& key, gpu::Storage storage,
 }
 
 // The bare FP32-storage step (no force, uniform tau, moving walls) launched with Shape, from a
-// random state near rest; the same state stepped with the solver's shape must give the same bits.
+// random state near rest; the same state stepped with the default shape must give the same bits.
 template <class Shape>
 void run_shape(benchmark::State& st, const std::string& key) {
   using S = float;
@@ -109,7 +109,7 @@ void run_shape(benchmark::State& st, const std::string& key) {
   a.download(got);
   const bool same = std::memcmp(want.data(), got.data(), want.size() * sizeof(S)) == 0;
   if (!same) {
-    st.SkipWithError((key + ": not bit for bit the solver's shape").c_str());
+    st.SkipWithError((key + ": not bit for bit the default shape").c_str());
     return;
   }
   double ms = 0;
@@ -126,6 +126,8 @@ void BM_LbmFp64(benchmark::State& st) { run_lbm(st, "fp64", gpu::Storage::fp64, 
 void BM_LbmFp64TauField(benchmark::State& st) { run_lbm(st, "fp64+tau", gpu::Storage::fp64, true, false, 312); }
 void BM_LbmFp64ForceField(benchmark::State& st) { run_lbm(st, "fp64+force", gpu::Storage::fp64, false, true, 328); }
 void BM_LbmFp32Storage(benchmark::State& st) { run_lbm(st, "fp32-storage", gpu::Storage::fp32, false, false, 152); }
+// The coupled step's fluid pass in FP32 storage: populations 152 B, tau 8 B, force 24 B read.
+void BM_LbmFp32TauForce(benchmark::State& st) { run_lbm(st, "fp32+tau+F", gpu::Storage::fp32, true, true, 184); }
 // TRT (core/lbm/trt_collision.hpp): the same bytes; tau- costs one division more per node.
 void BM_LbmTrtFp64(benchmark::State& st) { run_lbm(st, "trt-fp64", gpu::Storage::fp64, false, false, 304, true); }
 void BM_LbmTrtFp64TauForce(benchmark::State& st) {
@@ -148,6 +150,7 @@ BENCHMARK(BM_LbmFp64)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisec
 BENCHMARK(BM_LbmFp64TauField)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmFp64ForceField)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmFp32Storage)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LbmFp32TauForce)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmFp64TauForce)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmTrtFp64)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LbmTrtFp64TauForce)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
@@ -175,14 +178,14 @@ int main(int argc, char** argv) {
   std::printf("  %-16s %10s %8s %10s %10s %9s\n", "variant", "ms/step", "B/node", "MLUPS", "GB/s", "of copy");
   std::printf("  %-16s %10.4f %8.0f %10s %10.1f %8.1f%%\n", "copy16", g_results["copy16"].ms_per_step,
               g_results["copy16"].bytes_per_node, "-", copy_gbs, 100.0);
-  for (const char* k : {"fp64", "fp64+tau", "fp64+force", "fp32-storage", "fp64+tau+F", "trt-fp64", "trt-fp64+tau+F"}) {
+  for (const char* k : {"fp64", "fp64+tau", "fp64+force", "fp32-storage", "fp32+tau+F", "fp64+tau+F", "trt-fp64", "trt-fp64+tau+F"}) {
     const Result& r = g_results[k];
     const double gbs = r.bytes_per_node * kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-9;
     std::printf("  %-16s %10.4f %8.0f %10.0f %10.1f %8.1f%%\n", k, r.ms_per_step, r.bytes_per_node,
                 kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-6, gbs, 100 * gbs / copy_gbs);
   }
   std::printf("FP32-storage launch shapes (threads/block, blocks/SM the registers allow, nodes/thread;\n"
-              "bare step, each bit for bit the solver's shape 128/-/1):\n");
+              "bare step, each bit for bit the default shape 128/-/1; the solver's FP32 shape is 128/8/1):\n");
   for (const char* k : kShapes) {
     if (!g_results.count(k)) {
       std::printf("  %-16s not timed (see the error above)\n", k);

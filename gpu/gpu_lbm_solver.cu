@@ -136,15 +136,16 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
  private:
   template <bool kTrt>
   void launch(const StepParams& p, bool force) {
-    const dim3 block = DefaultShape::block(), grid = DefaultShape::grid(g_);
+    using Sh = typename SolverShape<S>::type;
+    const dim3 block = Sh::block(), grid = Sh::grid(g_);
     if (fuse_ && force)
-      stream_collide<S, true, true, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, true, true, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else if (fuse_)
-      stream_collide<S, false, true, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, false, true, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else if (force)
-      stream_collide<S, true, false, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, true, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else
-      stream_collide<S, false, false, kTrt><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, false, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
   }
 
   StepParams params() const {

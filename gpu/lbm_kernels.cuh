@@ -97,6 +97,17 @@ struct LaunchShape {
   }
 };
 using DefaultShape = LaunchShape<>;
+// The solver's shape per storage type. FP32 storage asks for 8 blocks of 128 per SM (at most 64
+// registers a thread): on an H100 the bare step went from 7,684 to 10,703 MLUPS with the same
+// bits (docs/gpu.md, "FP32 storage"); FP64 stays at the default, within 3% of the copy kernel.
+template <class S>
+struct SolverShape {
+  using type = DefaultShape;
+};
+template <>
+struct SolverShape<float> {
+  using type = LaunchShape<128, 8, 1>;
+};
 
 // One thread per node (or kNodesPerThread nodes of a row), x fastest (coalesced SoA rows).
 template <class S, bool kForce, bool kMacro = false, bool kTrt = false, class Shape = DefaultShape>

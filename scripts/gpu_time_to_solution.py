@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """GPU-minutes per scene, extrapolated from measured step times (docs/gpu.md, "Time to solution").
 
-The step time of a coupled run is a lattice part and a membrane part,
-    t_step = t_node N + t_marker M,
-with N lattice nodes and M membrane nodes. Both coefficients come from one measured scene of
-data/perf/gpu_step_model.csv (bench_gpu_coupled on an H100): t_node from the fluid step with
-its force, tau and u fields, t_marker from the rest of the coupled step. FP32 storage
-(gpu.precision = "fp32") scales t_node by the measured FP32/FP64 ratio of the fluid-only step
-and leaves t_marker alone (the cell stages are FP64 either way). The steps, N and M of each
-scene come from `rbcrheo info --json`, so the table follows the scene files.
+The step time of a coupled run is a per-step part, a lattice part and a membrane part,
+    t_step = t_0 + t_node N + t_marker M,
+with N lattice nodes and M membrane nodes. The coefficients come from data/perf/gpu_step_model.csv
+(measured on an H100): t_node from bench_gpu_coupled's fluid step with its force, tau and u
+fields, t_marker from the rest of its coupled step (a large scene, where launches do not count),
+and t_0 from a whole run of a small scene (a paper case at a0 = 8): what its wall time per step
+holds beyond t_node N + t_marker M (kernel launches, host synchronisation, the sampled
+observables and outputs). FP32 storage (gpu.precision = "fp32") takes t_node from the FP32 fluid
+step measured the same way (fluid_step_fp32) and leaves t_marker alone (the cell stages are FP64
+either way). The steps, N and M of each scene come from `rbcrheo info --json`, so the table
+follows the scene files.
 
     scripts/gpu_time_to_solution.py                      # the paper's cases at a0 = 8, 12, 16
     scripts/gpu_time_to_solution.py --csv out.csv --markdown out.md
@@ -33,22 +36,25 @@ MESH_LEVEL = {4: 2, 6: 3, 8: 3, 12: 4, 16: 4}
 def load_model(path):
     with open(path) as f:
         rows = {r["quantity"]: r for r in csv.DictReader(f)}
-    need = ["fluid_step_fp64", "fluid_nodes", "coupled_step_fp64", "coupled_markers", "fluid_only_fp64",
-            "fluid_only_fp32"]
+    need = ["fluid_step_fp64", "fluid_nodes", "coupled_step_fp64", "coupled_markers", "fluid_step_fp32",
+            "run_step_fp64", "run_nodes", "run_markers"]
     missing = [k for k in need if k not in rows]
     if missing:
         sys.exit(f"gpu_time_to_solution: {path} lacks {', '.join(missing)}")
     v = {k: float(rows[k]["value"]) for k in need}
     t_node = v["fluid_step_fp64"] / v["fluid_nodes"]  # ms per lattice node and step
     t_marker = (v["coupled_step_fp64"] - v["fluid_step_fp64"]) / v["coupled_markers"]
-    return {"t_node": {"fp64": t_node, "fp32": t_node * v["fluid_only_fp32"] / v["fluid_only_fp64"]},
-            "t_marker": t_marker, "card": rows["coupled_step_fp64"]["card"],
-            "commit": rows["coupled_step_fp64"]["commit"]}
+    t_0 = v["run_step_fp64"] - t_node * v["run_nodes"] - t_marker * v["run_markers"]
+    if t_0 < 0:
+        sys.exit(f"gpu_time_to_solution: {path}: the measured run ({v['run_step_fp64']} ms a step) is faster than "
+                 "its lattice and membrane parts; the coefficients do not belong together")
+    return {"t_node": {"fp64": t_node, "fp32": v["fluid_step_fp32"] / v["fluid_nodes"]}, "t_marker": t_marker,
+            "t_0": t_0, "card": rows["coupled_step_fp64"]["card"], "commit": rows["coupled_step_fp64"]["commit"]}
 
 
 def step_ms(model, precision, nodes, markers):
-    """t_step = t_node N + t_marker M [ms] (the module's model)."""
-    return model["t_node"][precision] * nodes + model["t_marker"] * markers
+    """t_step = t_0 + t_node N + t_marker M [ms] (the module's model)."""
+    return model["t_0"] + model["t_node"][precision] * nodes + model["t_marker"] * markers
 
 
 def scene_counts(exe, scene, a0, extra=()):
@@ -110,10 +116,10 @@ def markdown(rows, model, budget_min):
             format(round(r["gpu_minutes"]), ","), r["gpu_memory_gb"], "yes" if r["fits_budget"] else "no",
             r["largest_nodes_80gb"] * 1e-6, r["largest_nodes_80gb"] ** (1 / 3)))
     out.append("")
-    out.append("(t_node = %.4g ns per lattice node (FP64), %.4g ns (FP32 storage), t_marker = %.4g ns per membrane "
-               "node, from %s at commit %s: data/perf/gpu_step_model.csv.)" % (
-                   model["t_node"]["fp64"] * 1e6, model["t_node"]["fp32"] * 1e6, model["t_marker"] * 1e6,
-                   model["card"], model["commit"]))
+    out.append("(t_0 = %.3g ms per step, t_node = %.4g ns per lattice node (FP64), %.4g ns (FP32 storage), "
+               "t_marker = %.4g ns per membrane node, from %s at commit %s: data/perf/gpu_step_model.csv.)" % (
+                   model["t_0"], model["t_node"]["fp64"] * 1e6, model["t_node"]["fp32"] * 1e6,
+                   model["t_marker"] * 1e6, model["card"], model["commit"]))
     return "\n".join(out) + "\n"
 
 

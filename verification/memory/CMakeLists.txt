@@ -9,7 +9,7 @@ add_dependencies(test_memory rbcrheo)
 
 # scripts/gpu_time_to_solution.py (docs/gpu.md, "Time to solution"): the step-time model on the
 # default scene's counts against the formula by hand, and a refused scene reported. Quick.
-foreach(t StepTimeIsTheModelOnTheScenesCounts ARefusedSceneIsReportedNotTimed)
+foreach(t StepTimeIsTheModelOnTheScenesCounts ARefusedSceneIsReportedNotTimed ARunFasterThanItsPartsIsRefused)
   add_test(NAME TimeToSolutionScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_time_to_solution_script.py
                                                   $<TARGET_FILE:rbcrheo> TimeToSolution.test${t})
   set_tests_properties(TimeToSolutionScript.${t} PROPERTIES LABELS quick TIMEOUT 120)
