@@ -90,8 +90,15 @@ def table(data):
             cells = info.get("cells", "?")
             lines.append(f"| {case} | {a0} | {cells} | rbcrheo | " + " | ".join(fmt(v) for v in vals) + " | "
                          + " | ".join(eps) + f" | {fmt(th, 4)} | {fmt(dc, 4)} | {an.get('periods_used', '?')} | "
-                         + (f"{secs / 60:.1f} min, {where}" if secs else where) + " |")
+                         + (f"{secs / 60:.1f} min, {where}" if secs else where) + shared(info) + " |")
     return "\n".join(lines) + "\n"
+
+
+def shared(info):
+    """The cases that ran at the same time on the same card (run_info.json `side_by_side`), which
+    share its time: a run alone takes less."""
+    others = info.get("side_by_side") or []
+    return f" (side by side with {', '.join(others)})" if others else ""
 
 
 def main():
