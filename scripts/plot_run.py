@@ -25,15 +25,29 @@ except ImportError:
 def main(run_dir):
     with open(os.path.join(run_dir, "timeseries.csv")) as f:
         rows = list(csv.DictReader(f))
-    if not rows:
-        print("plot_run: empty time series", file=sys.stderr)
-        return 1
-    cols = {k: [float(r[k]) for r in rows] for k in rows[0]}
     summary = {}
     sp = os.path.join(run_dir, "summary.json")
     if os.path.exists(sp):
         with open(sp) as f:
             summary = json.load(f)
+    if rows:
+        written = plot_series(run_dir, rows, summary)
+    else:  # a run shorter than one sample interval: its snapshot and profiles are still drawn
+        print("plot_run: no rows in timeseries.csv: no timeseries.png or lissajous.png", file=sys.stderr)
+        written = []
+    written += plot_profiles(run_dir, summary)
+    if plot_snapshot(run_dir):
+        written.append("snapshot.png")
+    if not written:
+        print("plot_run: nothing to plot in " + run_dir, file=sys.stderr)
+        return 1
+    print("plot_run: wrote " + ", ".join(os.path.join(run_dir, w) for w in written))
+    return 0
+
+
+def plot_series(run_dir, rows, summary):
+    """timeseries.png, and lissajous.png where the run fitted the wall stress."""
+    cols = {k: [float(r[k]) for r in rows] for k in rows[0]}
     t = cols["t"]
     fig, ax = plt.subplots(figsize=(8, 3.5))
     ax.plot(t, cols["gamma_dot"], label=r"$\dot\gamma/\dot\gamma_0$", lw=1)
@@ -64,6 +78,12 @@ def main(run_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "lissajous.png"), dpi=120)
         written.append("lissajous.png")
+    return written
+
+
+def plot_profiles(run_dir, summary):
+    """profile.png and phi_y.png from profile.csv and phi_y.csv, where the run wrote them."""
+    written = []
     pp = os.path.join(run_dir, "profile.csv")
     if os.path.exists(pp):
         with open(pp) as f:
@@ -110,10 +130,7 @@ def main(run_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "phi_y.png"), dpi=120)
         written.append("phi_y.png")
-    if plot_snapshot(run_dir):
-        written.append("snapshot.png")
-    print("plot_run: wrote " + ", ".join(os.path.join(run_dir, w) for w in written))
-    return 0
+    return written
 
 
 MAX_TRIANGLES = 200000  # drawn per panel (about 6 s each); beyond it, the cells nearest the viewer
