@@ -12,11 +12,13 @@
 #include <cuda_runtime.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "benchmarks/bench_provenance.hpp"
@@ -38,6 +40,7 @@ struct Result {
   double ms_per_step = 0, bytes_per_node = 0;
 };
 std::map<std::string, Result> g_results;
+std::map<std::string, double> g_deviation;  // FP32 arithmetic against FP64 arithmetic (run_shape)
 
 template <class F>
 double time_events(F&& fn, int reps) { return bench::time_events(fn, reps, kWarm, kRepeats); }
@@ -76,7 +79,11 @@ void run_lbm(benchmark::State& st, const std::string& key, gpu::Storage storage,
 
 // The bare FP32-storage step (no force, uniform tau, moving walls) launched with Shape, from a
 // random state near rest; the same state stepped with the default shape must give the same bits.
-template <class Shape>
+// kArith: the FP32-arithmetic step (core/lbm/bgk_shifted.hpp) instead, which rounds otherwise:
+// after 3 steps it must be within 1e-5 of the FP64-arithmetic step, relative to the largest
+// stored deviation (float roundings of the deviation, about 6e-7 a collision on the host:
+// ShiftedBgk.FloatKeepsTheDigitsOfTheDeviation); the deviation found is printed.
+template <class Shape, bool kArith = false>
 void run_shape(benchmark::State& st, const std::string& key) {
   using S = float;
   const std::size_t N = kGrid.nodes();
@@ -92,29 +99,42 @@ void run_shape(benchmark::State& st, const std::string& key) {
   p.uw_top = 0.01;
   p.uw_bottom = -0.01;
   p.wall_m = wall_m.data();
-  auto steps = [&](auto shape, int k) {
+  // arith: std::true_type for FP32 arithmetic, std::false_type for the reference's FP64 arithmetic
+  auto steps = [&](auto shape, auto arith, int k) {
     using Sh = decltype(shape);
     for (int r = 0; r < k; ++r) {
-      gpu::stream_collide<S, false, false, false, Sh><<<Sh::grid(kGrid), Sh::block()>>>(a.data(), b.data(), p);
+      gpu::stream_collide<S, false, false, false, Sh, decltype(arith)::value>
+          <<<Sh::grid(kGrid), Sh::block()>>>(a.data(), b.data(), p);
       a.swap(b);
     }
     RBC_CUDA_CHECK_LAUNCH();
   };
   std::vector<S> want, got;
   a.upload(f0);
-  steps(gpu::DefaultShape{}, 3);
+  steps(gpu::DefaultShape{}, std::false_type{}, 3);
   a.download(want);
   a.upload(f0);
-  steps(Shape{}, 3);
+  steps(Shape{}, std::bool_constant<kArith>{}, 3);
   a.download(got);
-  const bool same = std::memcmp(want.data(), got.data(), want.size() * sizeof(S)) == 0;
-  if (!same) {
+  if (kArith) {
+    double dev = 0, scale = 0;
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      dev = std::max(dev, std::abs(static_cast<double>(got[k]) - want[k]));
+      scale = std::max(scale, std::abs(static_cast<double>(want[k])));
+    }
+    st.counters["rel_dev"] = dev / scale;
+    g_deviation[key] = dev / scale;
+    if (!(dev <= 1e-5 * scale)) {
+      st.SkipWithError((key + ": beyond 1e-5 of the FP64-arithmetic step").c_str());
+      return;
+    }
+  } else if (std::memcmp(want.data(), got.data(), want.size() * sizeof(S)) != 0) {
     st.SkipWithError((key + ": not bit for bit the default shape").c_str());
     return;
   }
   double ms = 0;
   for (auto _ : st) {
-    ms = time_events([&](int reps) { steps(Shape{}, reps); }, kSteps);
+    ms = time_events([&](int reps) { steps(Shape{}, std::bool_constant<kArith>{}, reps); }, kSteps);
     st.SetIterationTime(ms * 1e-3);
   }
   st.counters["MLUPS"] = N / (ms * 1e-3) * 1e-6;
@@ -141,8 +161,12 @@ void BM_Fp32Shape128x8(benchmark::State& st) { run_shape<gpu::LaunchShape<128, 8
 void BM_Fp32Shape256x4(benchmark::State& st) { run_shape<gpu::LaunchShape<256, 4, 1>>(st, "fp32 256/4/1"); }
 void BM_Fp32Shape128n2(benchmark::State& st) { run_shape<gpu::LaunchShape<128, 1, 2>>(st, "fp32 128/-/2"); }
 void BM_Fp32Shape64n2(benchmark::State& st) { run_shape<gpu::LaunchShape<64, 1, 2>>(st, "fp32 64/-/2"); }
-const char* const kShapes[] = {"fp32 128/-/1", "fp32 128/6/1", "fp32 128/8/1",
-                               "fp32 256/4/1", "fp32 128/-/2", "fp32 64/-/2"};
+// FP32 arithmetic on the shifted populations (core/lbm/bgk_shifted.hpp), FluidX3D's FP32/FP32
+void BM_Fp32Arith128(benchmark::State& st) { run_shape<gpu::LaunchShape<128, 1, 1>, true>(st, "fp32a 128/-/1"); }
+void BM_Fp32Arith128x8(benchmark::State& st) { run_shape<gpu::LaunchShape<128, 8, 1>, true>(st, "fp32a 128/8/1"); }
+void BM_Fp32Arith256x4(benchmark::State& st) { run_shape<gpu::LaunchShape<256, 4, 1>, true>(st, "fp32a 256/4/1"); }
+const char* const kShapes[] = {"fp32 128/-/1", "fp32 128/6/1", "fp32 128/8/1", "fp32 256/4/1", "fp32 128/-/2",
+                               "fp32 64/-/2",  "fp32a 128/-/1", "fp32a 128/8/1", "fp32a 256/4/1"};
 }  // namespace
 
 BENCHMARK(BM_Copy16)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
@@ -160,6 +184,9 @@ BENCHMARK(BM_Fp32Shape128x8)->UseManualTime()->Iterations(1)->Unit(benchmark::kM
 BENCHMARK(BM_Fp32Shape256x4)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fp32Shape128n2)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fp32Shape64n2)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fp32Arith128)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fp32Arith128x8)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fp32Arith256x4)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   std::string why;
@@ -185,7 +212,8 @@ int main(int argc, char** argv) {
                 kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-6, gbs, 100 * gbs / copy_gbs);
   }
   std::printf("FP32-storage launch shapes (threads/block, blocks/SM the registers allow, nodes/thread;\n"
-              "bare step, each bit for bit the default shape 128/-/1; the solver's FP32 shape is 128/8/1):\n");
+              "bare step, each bit for bit the default shape 128/-/1; the solver's FP32 shape is 128/8/1;\n"
+              "fp32a: FP32 arithmetic on the shifted populations, its deviation from FP64 arithmetic beside it):\n");
   for (const char* k : kShapes) {
     if (!g_results.count(k)) {
       std::printf("  %-16s not timed (see the error above)\n", k);
@@ -193,8 +221,10 @@ int main(int argc, char** argv) {
     }
     const Result& r = g_results[k];
     const double gbs = r.bytes_per_node * kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-9;
-    std::printf("  %-16s %10.4f %8.0f %10.0f %10.1f %8.1f%%\n", k, r.ms_per_step, r.bytes_per_node,
+    std::printf("  %-16s %10.4f %8.0f %10.0f %10.1f %8.1f%%", k, r.ms_per_step, r.bytes_per_node,
                 kGrid.nodes() / (r.ms_per_step * 1e-3) * 1e-6, gbs, 100 * gbs / copy_gbs);
+    if (g_deviation.count(k)) std::printf("   deviation %.2e of max |g| after 3 steps", g_deviation[k]);
+    std::printf("\n");
   }
   return 0;
 }

@@ -16,14 +16,16 @@ namespace {
 template <class S>
 class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
  public:
-  GpuLbmSolver(const Grid& g, double tau0)
-      : g_(g), N_(g.nodes()), tau0_(tau0), f_(d3q19::Q * g.nodes()), f_next_(d3q19::Q * g.nodes()),
+  GpuLbmSolver(const Grid& g, double tau0, bool fp32_arithmetic = false)
+      : fp32_arithmetic_(fp32_arithmetic), g_(g), N_(g.nodes()), tau0_(tau0), f_(d3q19::Q * g.nodes()), f_next_(d3q19::Q * g.nodes()),
         wall_m_(3 * 2 * static_cast<std::size_t>(g.nz) * g.nx), wall_rows_(3 * 2 * static_cast<std::size_t>(g.nz)) {
     std::vector<double> rho(N_, 1.0), u(3 * N_, 0.0);
     set_populations(equilibrium_populations(g_, rho, u));
   }
 
-  std::string backend() const override { return sizeof(S) == 8 ? "gpu" : "gpu-fp32-storage"; }
+  std::string backend() const override {
+    return sizeof(S) == 8 ? "gpu" : (fp32_arithmetic_ ? "gpu-fp32-arithmetic" : "gpu-fp32-storage");
+  }
   const Grid& grid() const override { return g_; }
 
   void set_uniform_tau(double tau0) override {
@@ -34,7 +36,11 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
     if (tau.size() != N_) throw std::invalid_argument("tau field size != nodes");
     tau_.upload(tau);
   }
-  void set_collision(const lbm::Collision& c) override { collision_ = c; }
+  void set_collision(const lbm::Collision& c) override {
+    if (fp32_arithmetic_ && c.trt())
+      throw std::invalid_argument("FP32 arithmetic (core/lbm/bgk_shifted.hpp) has BGK only, not TRT");
+    collision_ = c;
+  }
   void set_no_force() override {
     force_mode_ = ForceMode::none;
     Fu_ = Vec3{};
@@ -139,6 +145,12 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
   void launch(const StepParams& p, bool force) {
     using Sh = typename SolverShape<S>::type;
     const dim3 block = Sh::block(), grid = Sh::grid(g_);
+    if constexpr (std::is_same_v<S, float> && !kTrt) {
+      if (fp32_arithmetic_) {
+        launch_fp32_arithmetic<Sh>(grid, block, p, force);
+        return;
+      }
+    }
     if (fuse_ && force)
       stream_collide<S, true, true, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else if (fuse_)
@@ -147,6 +159,19 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
       stream_collide<S, true, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else
       stream_collide<S, false, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
+  }
+
+  // The FP32-arithmetic step (S = float, BGK): the same four variants as launch().
+  template <class Sh>
+  void launch_fp32_arithmetic(dim3 grid, dim3 block, const StepParams& p, bool force) {
+    if (fuse_ && force)
+      stream_collide<S, true, true, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else if (fuse_)
+      stream_collide<S, false, true, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else if (force)
+      stream_collide<S, true, false, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+    else
+      stream_collide<S, false, false, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
   }
 
   StepParams params() const {
@@ -163,6 +188,7 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
     return p;
   }
 
+  bool fp32_arithmetic_ = false;  // Storage::fp32_arithmetic (S = float)
   Grid g_;
   std::size_t N_;
   double tau0_;
@@ -187,6 +213,7 @@ std::unique_ptr<FluidSolver> make_lbm_solver(const Grid& g, double tau0, Storage
   std::string why;
   if (!device_available(&why)) throw std::runtime_error("--backend gpu: " + why);
   if (storage == Storage::fp32) return std::make_unique<GpuLbmSolver<float>>(g, tau0);
+  if (storage == Storage::fp32_arithmetic) return std::make_unique<GpuLbmSolver<float>>(g, tau0, true);
   return std::make_unique<GpuLbmSolver<double>>(g, tau0);
 }
 

@@ -8,8 +8,10 @@
 
 namespace rbc::gpu {
 
-// Storage precision of the populations; arithmetic is always FP64 (core/ functions).
-enum class Storage { fp64, fp32 };
+// Storage precision of the populations, and the arithmetic: FP64 for fp64 and fp32 (the core/
+// functions the reference runs); fp32_arithmetic stores as fp32 and collides in float on the
+// shifted populations (core/lbm/bgk_shifted.hpp; BGK only, docs/gpu.md "Performance").
+enum class Storage { fp64, fp32, fp32_arithmetic };
 
 // Device-side access to the GPU solver's own fields, for the GPU cell stages (no host copies).
 // Pointers are device memory, valid until the solver is destroyed; kernels using them must run

@@ -6,6 +6,9 @@
 // is core/lbm/population_storage.hpp's).
 #include <cuda_runtime.h>
 
+#include <type_traits>
+
+#include "core/lbm/bgk_shifted.hpp"
 #include "core/lbm/collision.hpp"
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/grid.hpp"
@@ -31,24 +34,38 @@ struct StepParams {
 // with Guo forcing (core/lbm/collision.hpp) of the node (x, y, z).
 // kMacro: also write u of the new populations (the macroscopic kernel's arithmetic, on the
 // values as stored), so coupled runs need no second pass over the lattice.
-template <class S, bool kForce, bool kMacro, bool kTrt>
+// kFp32Arith (FP32 storage and BGK only): the arithmetic in float as well, on the stored shifted
+// populations g_i = f_i - w_i themselves (core/lbm/bgk_shifted.hpp); the moving-wall rule is the
+// same on g, since w_i = w_opp(i). Otherwise the arithmetic is FP64 on f_i (the reference's).
+template <class S, bool kFp32Arith>
+__device__ __forceinline__ auto loaded_for_arithmetic(S s, int i) {
+  if constexpr (kFp32Arith)
+    return s;
+  else
+    return lbm::loaded_population(s, i);
+}
+
+template <class S, bool kForce, bool kMacro, bool kTrt, bool kFp32Arith = false>
 __device__ __forceinline__ void stream_collide_node(const S* __restrict__ f_old, S* __restrict__ f_new,
                                                     const StepParams& p, int x, int y, int z) {
+  static_assert(!kFp32Arith || (std::is_same_v<S, float> && !kTrt), "FP32 arithmetic: FP32 storage and BGK");
   using namespace d3q19;
+  using A = std::conditional_t<kFp32Arith, float, double>;  // the arithmetic
   const int nx = p.g.nx, ny = p.g.ny, nz = p.g.nz;
   const std::size_t N = p.g.nodes(), n = p.g.index(x, y, z);
-  double f[Q];
+  A f[Q];
   RBC_UNROLL
   for (int i = 0; i < Q; ++i) {
     const int ys = y - c(i, 1);
     if (ys < 0 || ys >= ny) {
       const double uw = ys >= ny ? p.uw_top : p.uw_bottom;
-      f[i] = lbm::bounce_back_moving(i, lbm::loaded_population(f_old[opp(i) * N + n], opp(i)), 0.0, 0.0, uw);
+      const double f_opp = loaded_for_arithmetic<S, kFp32Arith>(f_old[opp(i) * N + n], opp(i));
+      f[i] = static_cast<A>(lbm::bounce_back_moving(i, f_opp, 0.0, 0.0, uw));
     } else {
       int xs = x - c(i, 0), zs = z - c(i, 2);
       xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
       zs = zs < 0 ? zs + nz : (zs >= nz ? zs - nz : zs);
-      f[i] = lbm::loaded_population(f_old[i * N + p.g.index(xs, ys, zs)], i);
+      f[i] = loaded_for_arithmetic<S, kFp32Arith>(f_old[i * N + p.g.index(xs, ys, zs)], i);
     }
   }
   if (y == 0 || y == ny - 1) {  // momentum exchange of this node's wall links
@@ -65,21 +82,34 @@ __device__ __forceinline__ void stream_collide_node(const S* __restrict__ f_old,
     p.wall_m[2 * M + r] = m.z;
   }
   const double tau = p.tau ? p.tau[n] : p.tau0;
-  if (kForce) {
-    const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
-    lbm::collide<true, kTrt, double>(f, tau, p.Lambda, Fx, Fy, Fz);
-  } else {
-    lbm::collide<false, kTrt, double>(f, tau, p.Lambda, 0.0, 0.0, 0.0);
-  }
-  RBC_UNROLL
-  for (int i = 0; i < Q; ++i) f_new[i * N + n] = lbm::stored_population<S>(f[i], i);
-  if (kMacro) {
-    const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
-    double fs[Q];
+  if constexpr (kFp32Arith) {
+    const float Fx = kForce ? static_cast<float>(p.F ? p.F[n] : p.Fux) : 0.0f;
+    const float Fy = kForce ? static_cast<float>(p.F ? p.F[N + n] : p.Fuy) : 0.0f;
+    const float Fz = kForce ? static_cast<float>(p.F ? p.F[2 * N + n] : p.Fuz) : 0.0f;
+    lbm::collide_bgk_shifted<kForce>(f, static_cast<float>(tau), Fx, Fy, Fz);
     RBC_UNROLL
-    for (int i = 0; i < Q; ++i) fs[i] = lbm::loaded_population(lbm::stored_population<S>(f[i], i), i);
-    const auto m = lbm::moments_post_collision<double>(fs, Fx, Fy, Fz);
-    p.u[n] = Vec3{m.ux, m.uy, m.uz};
+    for (int i = 0; i < Q; ++i) f_new[i * N + n] = f[i];  // g_i*, as stored
+    if (kMacro) {
+      const auto m = lbm::moments_post_collision_shifted<float>(f, Fx, Fy, Fz);
+      p.u[n] = Vec3{m.ux, m.uy, m.uz};
+    }
+  } else {
+    if (kForce) {
+      const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
+      lbm::collide<true, kTrt, double>(f, tau, p.Lambda, Fx, Fy, Fz);
+    } else {
+      lbm::collide<false, kTrt, double>(f, tau, p.Lambda, 0.0, 0.0, 0.0);
+    }
+    RBC_UNROLL
+    for (int i = 0; i < Q; ++i) f_new[i * N + n] = lbm::stored_population<S>(f[i], i);
+    if (kMacro) {
+      const double Fx = p.F ? p.F[n] : p.Fux, Fy = p.F ? p.F[N + n] : p.Fuy, Fz = p.F ? p.F[2 * N + n] : p.Fuz;
+      double fs[Q];
+      RBC_UNROLL
+      for (int i = 0; i < Q; ++i) fs[i] = lbm::loaded_population(lbm::stored_population<S>(f[i], i), i);
+      const auto m = lbm::moments_post_collision<double>(fs, Fx, Fy, Fz);
+      p.u[n] = Vec3{m.ux, m.uy, m.uz};
+    }
   }
 }
 
@@ -110,14 +140,16 @@ struct SolverShape<float> {
 };
 
 // One thread per node (or kNodesPerThread nodes of a row), x fastest (coalesced SoA rows).
-template <class S, bool kForce, bool kMacro = false, bool kTrt = false, class Shape = DefaultShape>
+template <class S, bool kForce, bool kMacro = false, bool kTrt = false, class Shape = DefaultShape,
+          bool kFp32Arith = false>
 __global__ void __launch_bounds__(Shape::kBlock, Shape::kMinBlocks)
     stream_collide(const S* __restrict__ f_old, S* __restrict__ f_new, StepParams p) {
   const int x0 = blockIdx.x * (Shape::kBlock * Shape::kNodesPerThread) + threadIdx.x;
   RBC_UNROLL
   for (int k = 0; k < Shape::kNodesPerThread; ++k) {
     const int x = x0 + k * Shape::kBlock;
-    if (x < p.g.nx) stream_collide_node<S, kForce, kMacro, kTrt>(f_old, f_new, p, x, blockIdx.y, blockIdx.z);
+    if (x < p.g.nx)
+      stream_collide_node<S, kForce, kMacro, kTrt, kFp32Arith>(f_old, f_new, p, x, blockIdx.y, blockIdx.z);
   }
 }
 

@@ -4,6 +4,7 @@
 // T is double, or a pack of nodes (cpu/simd_pack.hpp) evaluated lane by lane with
 // the same operations in the same order, hence the same bits.
 #include "core/lbm/d3q19.hpp"
+#include "core/real_literal.hpp"
 
 namespace rbc::lbm {
 
@@ -31,8 +32,8 @@ template <class T>
 RBC_HD_INLINE EvenOdd<T> equilibrium_even_odd(int i, T rho, T ux, T uy, T uz, T uu) {
   using namespace d3q19;
   const T cu = c_dot(i, ux, uy, uz);
-  const T wr = w(i) * rho;
-  return {wr * (1.0 + 4.5 * cu * cu - 1.5 * uu), wr * (3.0 * cu)};
+  const T wr = lit<T>(w(i)) * rho;  // lit: float constants for float arithmetic, else unchanged
+  return {wr * (lit<T>(1.0) + lit<T>(4.5) * cu * cu - lit<T>(1.5) * uu), wr * (lit<T>(3.0) * cu)};
 }
 
 }  // namespace rbc::lbm

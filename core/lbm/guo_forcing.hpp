@@ -4,6 +4,7 @@
 // with the velocity shifted by half the force, rho u = sum_i c_i f_i + F/2 (eq. 19).
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/equilibrium.hpp"
+#include "core/real_literal.hpp"
 
 namespace rbc::lbm {
 
@@ -27,8 +28,8 @@ RBC_HD_INLINE EvenOdd<T> guo_source_even_odd(int i, T k, T ux, T uy, T uz, T Fx,
   using namespace d3q19;
   const T cu = c_dot(i, ux, uy, uz);
   const T cF = c_dot(i, Fx, Fy, Fz);
-  const T kw = k * w(i);
-  return {kw * (9.0 * cu * cF - 3.0 * uF), kw * (3.0 * cF)};
+  const T kw = k * lit<T>(w(i));  // lit: float constants for float arithmetic, else unchanged
+  return {kw * (lit<T>(9.0) * cu * cF - lit<T>(3.0) * uF), kw * (lit<T>(3.0) * cF)};
 }
 
 }  // namespace rbc::lbm

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "core/lbm/d3q19.hpp"
 #include "core/lbm/fluid_solver.hpp"
@@ -131,14 +132,16 @@ TEST(GpuLbm, ThousandOscillatoryStepsWithTauFieldStepByStep) {
   }
 }
 
-// FP32 storage (FP64 arithmetic) is a throughput variant, not an oracle: its deviation from
-// the FP64 reference is measured and bounded by the float rounding of the stored
-// populations (2^-24 relative per step, accumulated like a random walk over 1,000 steps).
-TEST(GpuLbm, Fp32StorageDeviationIsBoundedByFloatRounding) {
-  RBC_REQUIRE_GPU();
+// 1,000 steps of the random state on the FP64 reference and on a GPU solver storing in the given
+// precision, with a uniform force (F, 0, -F) where F != 0; prints and checks the bounds below.
+static void thousand_steps_within_float_rounding(gpu::Storage storage, const char* what, double F) {
   const Grid g{17, 11, 13};
   reference::LbmSolver ref(g, 1.0);
-  auto gpu = gpu::make_lbm_solver(g, 1.0, gpu::Storage::fp32);
+  auto gpu = gpu::make_lbm_solver(g, 1.0, storage);
+  if (F != 0.0) {
+    ref.set_uniform_force({F, 0.0, -F});
+    gpu->set_uniform_force({F, 0.0, -F});
+  }
   const auto f0 = test::random_state(g, 7);
   ref.set_populations(f0);
   gpu->set_populations(f0);
@@ -150,9 +153,34 @@ TEST(GpuLbm, Fp32StorageDeviationIsBoundedByFloatRounding) {
   gpu->macroscopic(ra, ua);
   ref.macroscopic(rb, ub);
   const auto du = test::compare(ua, ub), dr = test::compare(ra, rb);
-  std::printf("  FP32 storage after 1000 steps: rho max rel %.3e, u max rel (to max|u|) %.3e\n", dr.max_rel, du.max_rel);
-  EXPECT_LT(dr.max_rel, std::sqrt(1000.0) * 6e-8 * 10);
-  EXPECT_LT(du.max_rel, 1e-3);  // u ~ 0.02 carries the float rounding of f ~ 0.05: ~1e-6/0.02 per step
+  std::printf("  %s after 1000 steps (F = %g): rho max rel %.3e, u max rel (to max|u|) %.3e\n", what, F, dr.max_rel,
+              du.max_rel);
+  EXPECT_LT(dr.max_rel, std::sqrt(1000.0) * 6e-8 * 10) << what;
+  EXPECT_LT(du.max_rel, 1e-3) << what;  // u ~ 0.02 carries the float rounding of f ~ 0.05: ~1e-6/0.02 per step
+}
+
+// FP32 storage (FP64 arithmetic) is a throughput variant, not an oracle: its deviation from
+// the FP64 reference is measured and bounded by the float rounding of the stored
+// populations (2^-24 relative per step, accumulated like a random walk over 1,000 steps).
+TEST(GpuLbm, Fp32StorageDeviationIsBoundedByFloatRounding) {
+  RBC_REQUIRE_GPU();
+  thousand_steps_within_float_rounding(gpu::Storage::fp32, "FP32 storage", 0.0);
+}
+
+// FP32 arithmetic on the shifted populations (core/lbm/bgk_shifted.hpp, Storage::fp32_arithmetic),
+// with and without a uniform Guo force: the bounds of FP32 storage above. On the host the float
+// collision adds about 6e-7 of max|g| a step (ShiftedBgk.FloatKeepsTheDigitsOfTheDeviation), ten
+// float roundings of the deviation: within the factor 10 those bounds leave.
+TEST(GpuLbm, Fp32ArithmeticDeviationIsBoundedByFloatRounding) {
+  RBC_REQUIRE_GPU();
+  EXPECT_EQ(gpu::make_lbm_solver(Grid{8, 6, 5}, 1.0, gpu::Storage::fp32_arithmetic)->backend(), "gpu-fp32-arithmetic");
+  for (const double F : {0.0, 1e-5}) thousand_steps_within_float_rounding(gpu::Storage::fp32_arithmetic, "FP32 arithmetic", F);
+}
+
+TEST(GpuLbm, Fp32ArithmeticRefusesTrt) {
+  RBC_REQUIRE_GPU();
+  auto gpu = gpu::make_lbm_solver(Grid{8, 6, 5}, 1.0, gpu::Storage::fp32_arithmetic);
+  EXPECT_THROW(gpu->set_collision({lbm::CollisionModel::trt, 3.0 / 16.0}), std::invalid_argument);
 }
 
 // FP32 storage keeps f_i - w_i (core/lbm/population_storage.hpp): the rest state goes up and
