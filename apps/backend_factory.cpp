@@ -51,6 +51,10 @@ std::vector<memory::MemoryLimit> device_memory_limits(const std::string& backend
 }
 
 void check_backend_keys(const scene::Scene& s, const std::string& backend) {
+  if (s.precision == "fp32-arithmetic" && s.collision == "trt")  // core/lbm/bgk_shifted.hpp: BGK only
+    throw InputError("scene keys gpu.precision = \"fp32-arithmetic\" and fluid.collision = \"trt\": the FP32 "
+                     "arithmetic has BGK only (allowed with fp32-arithmetic: fluid.collision = \"bgk\"); use "
+                     "gpu.precision = \"fp32\" or \"fp64\" for TRT (docs/gpu.md, Performance; decision 56)");
   if (s.precision != "fp64" && backend != "gpu")
     throw InputError("scene key gpu.precision = \"" + s.precision + "\": only --backend gpu stores the populations in " +
                      "FP32; --backend " + backend + " stores FP64 (allowed with " + backend +
@@ -71,7 +75,10 @@ std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const
   if (backend == "gpu") {
 #ifdef RBC_HAVE_CUDA
     run::set_device_description(gpu::device_description());  // summary.json's provenance
-    return gpu::make_lbm_solver(g, tau0, precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
+    const gpu::Storage storage = precision == "fp32"              ? gpu::Storage::fp32
+                                 : precision == "fp32-arithmetic" ? gpu::Storage::fp32_arithmetic
+                                                                  : gpu::Storage::fp64;
+    return gpu::make_lbm_solver(g, tau0, storage);
 #else
     throw InputError("--backend gpu: this build has no CUDA backend (configure with a CUDA compiler); allowed: cpu, reference");
 #endif

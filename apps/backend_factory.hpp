@@ -24,10 +24,12 @@ std::string host_loops(const std::string& backend, bool estimate_only = false);
 // Throws as make_fluid_solver when there is no device.
 std::vector<memory::MemoryLimit> device_memory_limits(const std::string& backend);
 
-// The scene keys only some backends take: gpu.precision = "fp32" needs --backend gpu (InputError).
+// The scene keys only some backends take: gpu.precision = "fp32" or "fp32-arithmetic" needs --backend
+// gpu, and "fp32-arithmetic" BGK (InputError).
 void check_backend_keys(const scene::Scene& s, const std::string& backend);
 
-// precision: gpu.precision ("fp64" or "fp32"; the host backends store FP64, check_backend_keys).
+// precision: gpu.precision ("fp64", "fp32" or "fp32-arithmetic"; the host backends store FP64,
+// check_backend_keys).
 std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const Grid& g, double tau0,
                                                const std::string& precision = "fp64");
 // The cell stages of a scene with cells on that backend (call after make_fluid_solver, which

@@ -126,7 +126,7 @@ MemoryCounts memory_counts(const scene::Scene& s, const LatticeUnits& u) {
   c.velocity_profile = run::analysis_window(s).periods > 0;  // the driver samples u(y) in it
   c.vtk = s.vtk;
   c.checkpoints = s.checkpoint_interval > 0;
-  c.population_bytes = s.precision == "fp32" ? 4 : 8;
+  c.population_bytes = s.precision == "fp64" ? 8 : 4;  // fp32 and fp32-arithmetic store floats
   if (!s.has_cells()) return c;
   const membrane::TriMesh ref = cells::reference_shape(s);
   c.cells = cells::requested_cells(s, u, cells::counting_volume(s, ref));

@@ -30,7 +30,7 @@ struct MemoryCounts {
   bool velocity_profile = false;    // oscillatory with >= 1 analysis period: u(y) kept per sample
   bool vtk = false, checkpoints = false;  // output.vtk; output.checkpoint_interval > 0
   bool vtk_force = false;                 // cells with output.vtk and output.vtk_force: F in each .vti
-  int population_bytes = 8;               // --backend gpu's storage: 8, or 4 with gpu.precision = "fp32"
+  int population_bytes = 8;               // --backend gpu's storage: 8, or 4 with gpu.precision = "fp32" (or "fp32-arithmetic")
   bool retraction = false;                // cells with cells.retraction > 0: the coupling points
   double markers() const { return static_cast<double>(cells) * nodes_per_cell; }
 };

@@ -16,7 +16,10 @@ StagePlan assemble_stages(const scene::Scene& s, const LatticeUnits& u) {
   p.run.push_back({"collide-stream", std::string("D3Q19 ") + (u.collision.trt() ? "TRT" : "BGK") + lam +
                                          ", pull streaming, two lattices, " +
                                          (contrast ? "per-node tau (viscosity contrast)" : "uniform tau0") +
-                                         (s.precision == "fp32" ? ", FP32 storage of f_i - w_i (gpu.precision)" : "")});
+                                         (s.precision == "fp32" ? ", FP32 storage of f_i - w_i (gpu.precision)"
+                                          : s.precision == "fp32-arithmetic"
+                                              ? ", FP32 storage and FP32 arithmetic on f_i - w_i (gpu.precision)"
+                                              : "")});
   p.run.push_back({"moving-walls", std::string("half-way bounce-back, ") +
                                        (s.oscillatory() ? "oscillatory gamma_dot0 cos(2 pi f t)" : "steady")});
   p.run.push_back({"wall-stress", "Ladd momentum exchange at the walls"});

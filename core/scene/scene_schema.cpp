@@ -110,10 +110,11 @@ std::vector<KeySpec> build() {
       text("gpu", "spreading", &Scene::spreading, "\"tiled\"", {"gather", "atomic", "tiled"},
            "--backend gpu: shared-memory tiles (fastest), sorted gather, or integer atomics; all three add "
            "in fixed point and give the reference's field bit for bit (no effect on the reference backend)"),
-      text("gpu", "precision", &Scene::precision, "\"fp64\"", {"fp64", "fp32"},
+      text("gpu", "precision", &Scene::precision, "\"fp64\"", {"fp64", "fp32", "fp32-arithmetic"},
            "--backend gpu: storage of the populations; fp32 keeps f_i - w_i in floats (152 instead of 304 B per "
-           "node, FP64 arithmetic; not bit for bit with the reference: docs/gpu.md, FP32 storage); the host "
-           "backends store FP64 and refuse fp32"),
+           "node, FP64 arithmetic; not bit for bit with the reference: docs/gpu.md, FP32 storage); "
+           "fp32-arithmetic also collides in float on f_i - w_i (BGK only; decision 56); the host "
+           "backends store FP64 and refuse both"),
       // [output]
       boolean("output", "vtk", &Scene::vtk, "true", "write VTK XML snapshots for ParaView: the fluid fields and, with cells, the membranes (fields.pvd)"),
       boolean("output", "vtk_force", &Scene::vtk_force, "false",

@@ -205,20 +205,25 @@ TEST(GpuCoupled, RbcSaosSceneWithRetractionTimeSeriesAgree) {
 // in accuracy of storing f_i - w_i as floats, on the capsule's D and the RBC's mu_sp. Bound: a
 // stored deviation keeps 2^-24 = 6e-8 of itself; over these 2,016 steps such roundings add up
 // like a random walk (sqrt(2016) = 45, 2.7e-6), so 1e-5 of each column's largest value. Either
-// build: the FP32 rounding is far above FMA's.
+// build: the FP32 rounding is far above FMA's. "fp32-arithmetic" (decision 56) is held to the
+// same bound: its float collision adds about ten roundings of the deviation a step
+// (ShiftedBgk.FloatKeepsTheDigitsOfTheDeviation), 2.7e-5 by the same walk at worst, and D and
+// mu_sp are means over the membrane that average the nodes' roundings down.
 namespace {
-void fp32_storage_cost(const char* text, const std::string& name, const std::vector<std::string>& sets) {
-  const std::string base = testing::TempDir() + "gpu_coupled_fp32_" + name;
+void fp32_storage_cost(const char* text, const std::string& name, const std::vector<std::string>& sets,
+                       const std::string& precision = "fp32") {
+  const std::string base = testing::TempDir() + "gpu_coupled_" + precision + "_" + name;
   const Run ref = run(text, sets, false, base + "_ref");
-  const Run dev = run(text, sets + std::vector<std::string>{"gpu.precision=fp32"}, true, base + "_gpu");
+  const Run dev = run(text, sets + std::vector<std::string>{"gpu.precision=" + precision}, true, base + "_gpu");
   ASSERT_EQ(ref.steps, dev.steps) << name;
   double dD, dmu;
   max_rel_differences(dev.csv, ref.csv, dD, dmu);
-  std::printf("[coupled, %s] %s, FP32 storage against the FP64 reference: %lld steps, max rel difference "
-              "taylor_D %.3e, mu_sp %.3e\n", gpu::build_policy().c_str(), name.c_str(), ref.steps, dD, dmu);
-  EXPECT_GT(dD + dmu, 0.0) << name << ": FP32 storage gave the FP64 bits (was it used?)";
-  EXPECT_LE(dD, 1e-5) << name;
-  EXPECT_LE(dmu, 1e-5) << name;
+  std::printf("[coupled, %s] %s, gpu.precision %s against the FP64 reference: %lld steps, max rel difference "
+              "taylor_D %.3e, mu_sp %.3e\n", gpu::build_policy().c_str(), name.c_str(), precision.c_str(), ref.steps,
+              dD, dmu);
+  EXPECT_GT(dD + dmu, 0.0) << name << ": " << precision << " gave the FP64 bits (was it used?)";
+  EXPECT_LE(dD, 1e-5) << name << ", " << precision;
+  EXPECT_LE(dmu, 1e-5) << name << ", " << precision;
 }
 }  // namespace
 
@@ -226,6 +231,12 @@ TEST(GpuCoupled, Fp32StorageCostsLessThan1e5OfDAndMuSp) {
   RBC_REQUIRE_GPU();
   fp32_storage_cost(kCapsule, "capsule", {});
   fp32_storage_cost(kRbc, "rbc_saos", kRbcLong);
+}
+
+TEST(GpuCoupled, Fp32ArithmeticCostsLessThan1e5OfDAndMuSp) {
+  RBC_REQUIRE_GPU();
+  fp32_storage_cost(kCapsule, "capsule", {}, "fp32-arithmetic");
+  fp32_storage_cost(kRbc, "rbc_saos", kRbcLong, "fp32-arithmetic");
 }
 
 // cells.update_every = 3 at Ca0 = 0.4 (core/run/cell_update_cycle.hpp): the cycle is the driver's,

@@ -455,7 +455,7 @@ TEST(Cli, Fp32PrecisionIsAGpuStorageTheHostBackendsRefuse) {
     EXPECT_FALSE(fs::exists(dir));
   }
   EXPECT_EQ(run("info default --set gpu.precision=\\\"fp16\\\"", &out), 2);
-  EXPECT_NE(out.find("fp64, fp32"), std::string::npos) << out;
+  EXPECT_NE(out.find("fp64, fp32, fp32-arithmetic"), std::string::npos) << out;
   auto gpu_gb = [&](const std::string& sets) {
     EXPECT_EQ(run("info default --json " + sets, &out), 0) << out;
     const auto k = out.find("\"gpu_memory_gb\":");
@@ -463,4 +463,25 @@ TEST(Cli, Fp32PrecisionIsAGpuStorageTheHostBackendsRefuse) {
   };
   const double fp64 = gpu_gb(""), fp32 = gpu_gb("--set gpu.precision=\\\"fp32\\\"");
   EXPECT_NEAR((fp64 - fp32) * 1e9, 152.0 * 12 * 16 * 12, 1.0);  // the JSON's digits: 1e-9 GB
+  EXPECT_EQ(gpu_gb("--set gpu.precision=\\\"fp32-arithmetic\\\""), fp32);  // the same floats stored
+}
+
+// gpu.precision = "fp32-arithmetic" (decision 56) is BGK only and a GPU choice: with TRT it exits
+// 2 naming both keys, on any backend, before anything is written; a host backend refuses it as
+// it refuses "fp32".
+TEST(Cli, Fp32ArithmeticIsBgkOnlyAndAGpuChoice) {
+  const fs::path dir = fs::temp_directory_path() / ("rbcrheo_cli_fp32a_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  std::string out;
+  for (const char* backend : {"cpu", "gpu"}) {
+    EXPECT_EQ(run("run default --quiet --set gpu.precision=\\\"fp32-arithmetic\\\" --set fluid.collision=\\\"trt\\\" "
+                  "--backend " + std::string(backend) + " --out " + dir.string(), &out), 2) << out;
+    EXPECT_NE(out.find("gpu.precision = \"fp32-arithmetic\" and fluid.collision = \"trt\""), std::string::npos) << out;
+    EXPECT_NE(out.find("fluid.collision = \"bgk\""), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir));
+  }
+  EXPECT_EQ(run("run default --quiet --set gpu.precision=\\\"fp32-arithmetic\\\" --backend reference --out " +
+                dir.string(), &out), 2) << out;
+  EXPECT_NE(out.find("--backend reference stores FP64"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir));
 }
