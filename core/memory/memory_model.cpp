@@ -221,13 +221,13 @@ MemoryEstimate host_memory_estimate(const scene::Scene& s, const LatticeUnits& u
 MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading) {
   // cudaMemGetInfo on an H100 (docs/gpu.md, "Memory"): 304.6 B per lattice node for the fluid,
   // its two lattices of 19 populations (304 B in FP64) and 0.6 B of wall momenta and rows; with
-  // cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 455.5 B per membrane
-  // node with the tiled spreading (the sorted gather adds 1,951 B; the coupling points of
-  // cells.retraction 48 B, gpu/device_cell_system.cu's Y and Y1). FP32 storage halves the
-  // populations (152 B per node; the rest is unchanged).
+  // cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 529.9 B per membrane
+  // node with the tiled spreading (bench_gpu_coupled at 6477420, 672 classical RBCs; the sorted
+  // gather adds 1,957.5 B; the coupling points of cells.retraction 48 B, gpu/device_cell_system.cu's
+  // Y and Y1). FP32 storage halves the populations (152 B per node; the rest is unchanged).
   const double per_node = 2 * kQ * c.population_bytes + 0.6 + (c.cells > 0 ? 48.0 : 0.0) +
                           (c.viscosity_contrast ? 8.0 : 0.0);
-  const double per_marker = (spreading == "gather" ? 455.5 + 1951.0 : 455.5) + (c.retraction ? 48.0 : 0.0);  // Y, Y1
+  const double per_marker = (spreading == "gather" ? 529.9 + 1957.5 : 529.9) + (c.retraction ? 48.0 : 0.0);  // Y, Y1
   const Phase p{"time loop", per_node * c.lattice_nodes, per_marker * c.markers(), 0};
   return estimate_of({p}, c, "gpu", true);
 }

@@ -139,16 +139,17 @@ TEST(MemoryModel, DeviceEstimateKeepsTheH100Figures) {
   const auto fp32 = scene::load_scene_text(
       "[domain]\na0_nodes = 4\nH = 4.0\nLx = 4.0\nLz = 4.0\n[gpu]\nprecision = \"fp32\"\n", "fp32");
   EXPECT_DOUBLE_EQ(memory::device_memory_estimate(fp32, derive_units(fp32)).per_node, 152.6);
+  // bench_gpu_coupled's scene at 6477420: 672 classical RBCs at phi = 0.41, 4.69 GB measured
+  // (data/gpu_runs/2026-12-21_6477420_h100_bench_gpu_coupled.log)
   const auto dense = scene::load_scene_text(
-      "[domain]\na0_nodes = 16\nH = 10.0\nLx = 16.0\nLz = 16.0\n[cells]\nphi = 0.41\nmesh_level = 4\nlambda = 5.0\n"
-      "shape = \"rbc_thin\"\n",
+      "[domain]\na0_nodes = 16\nH = 10.0\nLx = 16.0\nLz = 16.0\n[cells]\nphi = 0.41\nmesh_level = 4\nlambda = 5.0\n",
       "dense");
   const auto du = derive_units(dense);
-  EXPECT_NEAR(memory::device_memory_estimate(dense, du).total * 1e-9, 4.80, 0.005);
+  EXPECT_NEAR(memory::device_memory_estimate(dense, du).total * 1e-9, 4.69, 0.005);
   const std::string rows = memory::describe_memory(dense, du, "cpu");
   const auto at = rows.find("GPU memory estimate [GB]");
   ASSERT_NE(at, std::string::npos) << rows;
-  EXPECT_NEAR(std::strtod(rows.c_str() + at + 24, nullptr), 4.80, 0.005) << rows;
+  EXPECT_NEAR(std::strtod(rows.c_str() + at + 24, nullptr), 4.69, 0.005) << rows;
   const auto host = rows.find("host memory estimate [GB]");
   ASSERT_NE(host, std::string::npos) << rows;
   const double printed = std::strtod(rows.c_str() + host + 25, nullptr);  // 6 significant digits
