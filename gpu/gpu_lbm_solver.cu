@@ -141,37 +141,22 @@ class GpuLbmSolver final : public FluidSolver, public DeviceFluid {
   }
 
  private:
-  template <bool kTrt>
+  // kArith: the FP32-arithmetic step (S = float, BGK; Storage::fp32_arithmetic).
+  template <bool kTrt, bool kArith = false>
   void launch(const StepParams& p, bool force) {
+    if constexpr (std::is_same_v<S, float> && !kTrt && !kArith) {
+      if (fp32_arithmetic_) return launch<false, true>(p, force);
+    }
     using Sh = typename SolverShape<S>::type;
     const dim3 block = Sh::block(), grid = Sh::grid(g_);
-    if constexpr (std::is_same_v<S, float> && !kTrt) {
-      if (fp32_arithmetic_) {
-        launch_fp32_arithmetic<Sh>(grid, block, p, force);
-        return;
-      }
-    }
     if (fuse_ && force)
-      stream_collide<S, true, true, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, true, true, kTrt, Sh, kArith><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else if (fuse_)
-      stream_collide<S, false, true, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, false, true, kTrt, Sh, kArith><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else if (force)
-      stream_collide<S, true, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, true, false, kTrt, Sh, kArith><<<grid, block>>>(f_.data(), f_next_.data(), p);
     else
-      stream_collide<S, false, false, kTrt, Sh><<<grid, block>>>(f_.data(), f_next_.data(), p);
-  }
-
-  // The FP32-arithmetic step (S = float, BGK): the same four variants as launch().
-  template <class Sh>
-  void launch_fp32_arithmetic(dim3 grid, dim3 block, const StepParams& p, bool force) {
-    if (fuse_ && force)
-      stream_collide<S, true, true, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    else if (fuse_)
-      stream_collide<S, false, true, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    else if (force)
-      stream_collide<S, true, false, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
-    else
-      stream_collide<S, false, false, false, Sh, true><<<grid, block>>>(f_.data(), f_next_.data(), p);
+      stream_collide<S, false, false, kTrt, Sh, kArith><<<grid, block>>>(f_.data(), f_next_.data(), p);
   }
 
   StepParams params() const {
