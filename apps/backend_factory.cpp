@@ -75,10 +75,7 @@ std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const
   if (backend == "gpu") {
 #ifdef RBC_HAVE_CUDA
     run::set_device_description(gpu::device_description());  // summary.json's provenance
-    const gpu::Storage storage = precision == "fp32"              ? gpu::Storage::fp32
-                                 : precision == "fp32-arithmetic" ? gpu::Storage::fp32_arithmetic
-                                                                  : gpu::Storage::fp64;
-    return gpu::make_lbm_solver(g, tau0, storage);
+    return gpu::make_lbm_solver(g, tau0, gpu::storage_for_precision(precision));
 #else
     throw InputError("--backend gpu: this build has no CUDA backend (configure with a CUDA compiler); allowed: cpu, reference");
 #endif

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   const double N = static_cast<double>(g.nodes());
 
   const double mem0 = free_bytes();
-  auto fluid = gpu::make_lbm_solver(g, u.tau0, s.precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
+  auto fluid = gpu::make_lbm_solver(g, u.tau0, gpu::storage_for_precision(s.precision));
   run::initialise_at_rest(*fluid);
   const double mem_lbm = free_bytes();
   const WallSpeeds walls{0.01, -0.01};

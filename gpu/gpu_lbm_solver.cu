@@ -1,10 +1,10 @@
 // CUDA fluid solver: the FluidSolver interface over device buffers, one fused kernel per
 // step (gpu/lbm_kernels.cuh) plus a small fixed-order wall-row reduction.
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 
 #include "core/lbm/wall_exchange.hpp"
+#include "core/run/provenance.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 #include "gpu/lbm_kernels.cuh"
@@ -226,10 +226,7 @@ static std::string kernel_driver_version() {
   char line[512] = {0};
   const bool got = std::fgets(line, sizeof line, f) != nullptr;
   std::fclose(f);
-  const char* k = got ? std::strstr(line, "Kernel Module") : nullptr;
-  char v[64] = {0};
-  if (!k || std::sscanf(k + std::strlen("Kernel Module"), "%63s", v) != 1) return "";
-  return v;
+  return got ? run::kernel_driver_version(line) : "";
 }
 
 std::string device_description() {

@@ -12,6 +12,11 @@ namespace rbc::gpu {
 // functions the reference runs); fp32_arithmetic stores as fp32 and collides in float on the
 // shifted populations (core/lbm/bgk_shifted.hpp; BGK only, docs/gpu.md "Performance").
 enum class Storage { fp64, fp32, fp32_arithmetic };
+// The storage of the scene key gpu.precision ("fp64", "fp32", "fp32-arithmetic"; docs/scenes.md),
+// which the scene schema has checked: anything else is FP64.
+inline Storage storage_for_precision(const std::string& precision) {
+  return precision == "fp32" ? Storage::fp32 : precision == "fp32-arithmetic" ? Storage::fp32_arithmetic : Storage::fp64;
+}
 
 // Device-side access to the GPU solver's own fields, for the GPU cell stages (no host copies).
 // Pointers are device memory, valid until the solver is destroyed; kernels using them must run

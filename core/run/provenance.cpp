@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <sstream>
 
 #include "core/build_info.hpp"
 
@@ -26,6 +27,15 @@ void set_command_line(int argc, char** argv) {
 }
 
 void set_device_description(const std::string& d) { device_store() = d; }
+
+std::string kernel_driver_version(const std::string& line) {
+  const std::size_t k = line.find("Kernel Module");
+  if (k == std::string::npos) return "";
+  std::istringstream words(line.substr(k));
+  for (std::string w; words >> w;)
+    if (w.find('.') != std::string::npos && w.find_first_not_of("0123456789.") == std::string::npos) return w;
+  return "";
+}
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);

@@ -21,7 +21,7 @@ struct CoupledBackend {
 inline CoupledBackend make_coupled_backend(bool gpu, const scene::Scene& s, const LatticeUnits& u) {
   CoupledBackend b;
   if (gpu) {
-    b.solver = gpu::make_lbm_solver(u.grid, u.tau0, s.precision == "fp32" ? gpu::Storage::fp32 : gpu::Storage::fp64);
+    b.solver = gpu::make_lbm_solver(u.grid, u.tau0, gpu::storage_for_precision(s.precision));
     b.cells = std::make_unique<gpu::DeviceCellSystem>(s, u);
   } else {
     b.solver = std::make_unique<reference::LbmSolver>(u.grid, u.tau0);
