@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
                                                     kSteps, 1, kRepeats);
   const double K = static_cast<double>(stl.steps);
   // Same-process A/B of the tiles' benchmark switches against the default (same results;
-  // docs/gpu.md): each switched on alone. BENCH_COUPLED_NO_AB=1 leaves them out (shorter runs).
+  // docs/gpu-performance.md): each switched on alone. BENCH_COUPLED_NO_AB=1 leaves them out (shorter runs).
   using Map = gpu::TileScatterMapping;
   struct Switch {
     std::string name;

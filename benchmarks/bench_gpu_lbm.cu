@@ -6,7 +6,7 @@
 // Flop model: ~ 270 FP64 flop/node (moments, 19 equilibria, relaxation), 0.9 flop/B: memory bound.
 // Timing: CUDA events around 20 steps after 10 warm-up steps, median of 15 repeats.
 // Launch shapes (gpu/lbm_kernels.cuh LaunchShape): the FP32-storage step with fewer registers
-// (more blocks per SM) or two nodes per thread, the candidates for its latency bound (docs/gpu.md
+// (more blocks per SM) or two nodes per thread, the candidates for its latency bound (docs/gpu-performance.md
 // "FP32 storage"); each is checked bit for bit against the default shape 128/-/1 before it is timed.
 #include <benchmark/benchmark.h>
 #include <cuda_runtime.h>

@@ -52,7 +52,7 @@ class DeviceCellSystem final : public run::CellStepper {
 
   // The spreading (gpu.spreading sets it from the scene; all add in fixed point and give the
   // same field): integer atomics, or the tiles of gpu/gpu_tiled_spreading.hpp, else the sorted
-  // gather. Tiles win over both at phi = 0.41 (docs/gpu.md).
+  // gather. Tiles win over both at phi = 0.41 (docs/gpu-performance.md).
   void set_atomic_spreading(bool on);
   void set_tiled_spreading(bool on);
   // Benchmark switches (same results either way): the tiles' shared accumulator, and their

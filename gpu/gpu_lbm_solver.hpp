@@ -10,7 +10,7 @@ namespace rbc::gpu {
 
 // Storage precision of the populations, and the arithmetic: FP64 for fp64 and fp32 (the core/
 // functions the reference runs); fp32_arithmetic stores as fp32 and collides in float on the
-// shifted populations (core/lbm/bgk_shifted.hpp; BGK only, docs/gpu.md "Performance").
+// shifted populations (core/lbm/bgk_shifted.hpp; BGK only, docs/gpu-performance.md "Performance").
 enum class Storage { fp64, fp32, fp32_arithmetic };
 // The storage of the scene key gpu.precision ("fp64", "fp32", "fp32-arithmetic"; docs/scenes.md),
 // which the scene schema has checked: anything else is FP64.

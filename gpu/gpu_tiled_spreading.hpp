@@ -13,7 +13,7 @@
 //      node of the tile.
 // Work: O(M) plus a scan over the bins (one per lattice node) per call; traffic about 720 B
 // per marker (each candidate's stencil is read by about 2.6 tiles) plus 8 B per bin and 24 B per
-// active node (bench_gpu_coupled's model). 4.58 ms at phi = 0.41 on an H100 (docs/gpu.md).
+// active node (bench_gpu_coupled's model). 4.58 ms at phi = 0.41 on an H100 (docs/gpu-performance.md).
 #include <memory>
 #include <vector>
 

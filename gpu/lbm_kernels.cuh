@@ -116,7 +116,7 @@ __device__ __forceinline__ void stream_collide_node(const S* __restrict__ f_old,
 // How the step is launched: threads per block (x), the blocks per SM the register budget must
 // allow (__launch_bounds__'s second argument; 1 leaves the compiler free), and the nodes of a
 // row each thread updates (x, x + kBlock, ...). The solver uses the default; benchmarks/
-// bench_gpu_lbm.cu times the others (docs/gpu.md "Performance"). Every shape gives the same bits.
+// bench_gpu_lbm.cu times the others (docs/gpu-performance.md "Performance"). Every shape gives the same bits.
 template <int kBlock_ = 128, int kMinBlocks_ = 1, int kNodesPerThread_ = 1>
 struct LaunchShape {
   static constexpr int kBlock = kBlock_, kMinBlocks = kMinBlocks_, kNodesPerThread = kNodesPerThread_;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""GPU-minutes per scene, extrapolated from measured step times (docs/gpu.md, "Time to solution").
+"""GPU-minutes per scene, extrapolated from measured step times (docs/gpu-performance.md, "Time to solution").
 
 The step time of a coupled run is a per-step part, a lattice part and a membrane part,
     t_step = t_0 + t_node N + t_marker M,

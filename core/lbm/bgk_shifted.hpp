@@ -8,7 +8,7 @@
 // The same operator as collide_bgk, rearranged so that no term of the size of w_i is formed
 // and subtracted again: in FP32 arithmetic (T = float) every operand is of the deviation's size
 // (about 1e-3 w_i in a sheared suspension), so it keeps the digits FP32 storage keeps. The GPU's
-// FP32-arithmetic step calls it (gpu/lbm_kernels.cuh, kFp32Arith; docs/gpu.md "Performance");
+// FP32-arithmetic step calls it (gpu/lbm_kernels.cuh, kFp32Arith; docs/gpu-performance.md "Performance");
 // verification/lbm/test_bgk_shifted.cpp checks it against collide_bgk.
 #include "core/lbm/bgk_collision.hpp"
 #include "core/real_literal.hpp"

@@ -219,7 +219,7 @@ MemoryEstimate host_memory_estimate(const scene::Scene& s, const LatticeUnits& u
 }
 
 MemoryEstimate device_memory_estimate(const MemoryCounts& c, const std::string& spreading) {
-  // cudaMemGetInfo on an H100 (docs/gpu.md, "Memory"): 304.6 B per lattice node for the fluid,
+  // cudaMemGetInfo on an H100 (docs/gpu-performance.md, "Memory"): 304.6 B per lattice node for the fluid,
   // its two lattices of 19 populations (304 B in FP64) and 0.6 B of wall momenta and rows; with
   // cells + 48 B (force and velocity fields) + 8 B (tau field, lambda != 1); 529.9 B per membrane
   // node with the tiled spreading (bench_gpu_coupled at 6477420, 672 classical RBCs; the sorted

@@ -49,7 +49,7 @@ double measured_device_bytes(const scene::Scene& s, const LatticeUnits& u) {
 }
 
 // 5%: the brief's bound for the model; the figures come from one H100 measurement of the dense
-// scene (docs/gpu.md, "Memory"), and cudaMemGetInfo counts in pages of 2 MiB.
+// scene (docs/gpu-performance.md, "Memory"), and cudaMemGetInfo counts in pages of 2 MiB.
 void expect_device_estimate(const char* name, const char* toml) {
   const auto s = scene::load_scene_text(toml, name);
   const auto u = derive_units(s);

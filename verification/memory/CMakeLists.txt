@@ -7,7 +7,7 @@ rbc_add_test(test_memory SOURCES test_memory_model.cpp test_available_memory.cpp
 target_compile_definitions(test_memory PRIVATE RBCRHEO_EXE="$<TARGET_FILE:rbcrheo>")
 add_dependencies(test_memory rbcrheo)
 
-# scripts/gpu_time_to_solution.py (docs/gpu.md, "Time to solution"): the step-time model on the
+# scripts/gpu_time_to_solution.py (docs/gpu-performance.md, "Time to solution"): the step-time model on the
 # default scene's counts against the formula by hand, and a refused scene reported. Quick.
 foreach(t StepTimeIsTheModelOnTheScenesCounts ARefusedSceneIsReportedNotTimed ARunFasterThanItsPartsIsRefused)
   add_test(NAME TimeToSolutionScript.${t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_time_to_solution_script.py

@@ -1,6 +1,6 @@
 // The memory model of docs/memory.md against the arrays it lists (core/memory/memory_model.cpp):
 // bytes per lattice node of each backend and phase, what cells, the tau field and the edge arrays
-// add, that BGK and TRT allocate alike, and the device's H100 figures (docs/gpu.md, "Memory").
+// add, that BGK and TRT allocate alike, and the device's H100 figures (docs/gpu-performance.md, "Memory").
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -129,7 +129,7 @@ TEST(MemoryModel, RetractionAddsTheCouplingPoints) {
                    48.0 * M);
 }
 
-// The device keeps the bytes cudaMemGetInfo measured on an H100 (docs/gpu.md, "Memory"): 304.6 B
+// The device keeps the bytes cudaMemGetInfo measured on an H100 (docs/gpu-performance.md, "Memory"): 304.6 B
 // per lattice node cell-free (152.6 with FP32 storage: 19 x 2 x 4 + 0.6); the paper's phi = 0.41
 // scene (877 thin RBCs at a0 = 16) the measured 4.80 GB, to 3 digits. `rbcrheo info` prints it.
 TEST(MemoryModel, DeviceEstimateKeepsTheH100Figures) {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""scripts/gpu_time_to_solution.py (docs/gpu.md, "Time to solution"): the step-time model on a scene whose
+"""scripts/gpu_time_to_solution.py (docs/gpu-performance.md, "Time to solution"): the step-time model on a scene whose
 counts `rbcrheo info --json` gives, against the model's formula worked by hand from a model file written
 here (t_node = 1e-6 ms, t_marker = 1e-4 ms, FP32 at 3/4 of the lattice part, and a run of 1e5 nodes and
 1e4 markers at 1.6 ms a step, so t_0 = 1.6 - 0.1 - 1.0 = 0.5 ms), a scene the solver refuses at that
