@@ -7,7 +7,8 @@
 // per lattice node and per membrane node measured with cudaMemGetInfo.
 //
 // Byte models (minimum DRAM/L2 traffic per item and call; FP64):
-//   fluid step with force, tau and u: 2*19*8 + 24 + 8 + 24 = 360 B/node
+//   fluid step: 2*19*8 = 304 B/node (FP64 storage; 2*19*4 = 152 with gpu.precision fp32 or
+//     fp32-arithmetic), and with force, tau and u 24 + 8 + 24 more: 360 (208) B/node
 //   membrane (one fused pass over the nodes, gpu_membrane membrane_node_forces), L1/L2 reads per
 //     incidence: element 3 positions 72 + triangle 12 + reference (A0, Dm^-1) 40 = 124 B (3 per
 //     element), edge 4 positions 96 + stencil 16 + cos/sin theta0 16 = 128 B (4 per edge), CSR
@@ -228,10 +229,13 @@ int main(int argc, char** argv) {
   std::printf("  %-34s %10s %10s\n", "", "ms/step", "x fluid");
   std::printf("  %-34s %10.4f %10s   (%.1f GB/s for %.0f B/node)\n", "copy16, same footprint", ms_copy, "-", copy_gbs,
               2.0 * 19 * 8);
-  std::printf("  %-34s %10.4f %10.2f   (%.0f MLUPS, %.1f%% of copy)\n", "fluid only (no force, uniform tau)",
-              ms_fluid, 1.0, N / (ms_fluid * 1e-3) * 1e-6, 100 * ms_copy / ms_fluid);
-  std::printf("  %-34s %10.4f %10.2f   (360 B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
-              ms_fluid_forced / ms_fluid, 360 * N / (ms_fluid_forced * 1e-3) * 1e-9);
+  const double B_pop = 2.0 * 19 * (s.precision == "fp64" ? 8 : 4), B_forced = B_pop + 24 + 8 + 24;
+  const double gbs_fluid = B_pop * N / (ms_fluid * 1e-3) * 1e-9;
+  std::printf("  %-34s %10.4f %10.2f   (%.0f MLUPS; %.0f B/node: %.1f GB/s, %.1f%% of copy)\n",
+              "fluid only (no force, uniform tau)", ms_fluid, 1.0, N / (ms_fluid * 1e-3) * 1e-6, B_pop, gbs_fluid,
+              100 * gbs_fluid / copy_gbs);
+  std::printf("  %-34s %10.4f %10.2f   (%.0f B/node: %.1f GB/s)\n", "fluid with force, tau and u", ms_fluid_forced,
+              ms_fluid_forced / ms_fluid, B_forced, B_forced * N / (ms_fluid_forced * 1e-3) * 1e-9);
   std::printf("  %-34s %10.4f %10.2f\n", "coupled step, tiled spreading", ms_coupled_tiled, ms_coupled_tiled / ms_fluid);
   for (const Switch& w : switches)
     std::printf("  %-34s %10.4f %10.2f\n", ("  same, " + w.name).c_str(), w.ms, w.ms / ms_fluid);
