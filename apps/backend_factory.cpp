@@ -54,7 +54,7 @@ void check_backend_keys(const scene::Scene& s, const std::string& backend) {
   if (s.precision == "fp32-arithmetic" && s.collision == "trt")  // core/lbm/bgk_shifted.hpp: BGK only
     throw InputError("scene keys gpu.precision = \"fp32-arithmetic\" and fluid.collision = \"trt\": the FP32 "
                      "arithmetic has BGK only (allowed with fp32-arithmetic: fluid.collision = \"bgk\"); use "
-                     "gpu.precision = \"fp32\" or \"fp64\" for TRT (docs/gpu-performance.md, "Performance"; decision 56)");
+                     "gpu.precision = \"fp32\" or \"fp64\" for TRT (docs/gpu-performance.md, \"Performance\"; decision 56)");
   if (s.precision != "fp64" && backend != "gpu")
     throw InputError("scene key gpu.precision = \"" + s.precision + "\": only --backend gpu stores the populations in " +
                      "FP32; --backend " + backend + " stores FP64 (allowed with " + backend +
