@@ -180,7 +180,10 @@ int main(int argc, char** argv) {
        [&](bool on) { cells.set_shared_accumulator(on ? gpu::SharedAccumulator::u64 : gpu::SharedAccumulator::split32); }},
       {"warp-strided candidates", [&](bool on) { cells.set_scatter_mapping(on ? Map::strided_candidates : Map::candidates); }},
       {"per-entry lanes", [&](bool on) { cells.set_scatter_mapping(on ? Map::entries : Map::candidates); }},
-      {"tiles of 16^3", [&](bool on) { cells.set_tile_edge(on ? 16 : 8); }}};
+      {"tiles of 16^3", [&](bool on) { cells.set_tile_edge(on ? 16 : 8); }},
+      {"scatter at 64 registers", [&](bool on) { cells.set_scatter_mapping(on ? Map::candidates_capped : Map::candidates); }},
+      {"node update at 4 blocks/SM", [&](bool on) { cells.set_node_update_blocks(on ? 4 : 1); }},
+      {"node update at 8 blocks/SM", [&](bool on) { cells.set_node_update_blocks(on ? 8 : 1); }}};
   if (std::getenv("BENCH_COUPLED_NO_AB")) switches.clear();
   for (Switch& w : switches) {
     w.set(true);

@@ -345,6 +345,8 @@ void DeviceCellSystem::set_tile_edge(int edge) {
   d_->tile_edge = edge;
 }
 
+void DeviceCellSystem::set_node_update_blocks(int blocks_per_sm) { d_->ibm.set_node_update_blocks(blocks_per_sm); }
+
 void DeviceCellSystem::set_stage_timing(bool on) {
   d_->clock.clear();
   d_->clock.on = on;

@@ -60,6 +60,7 @@ class DeviceCellSystem final : public run::CellStepper {
   void set_shared_accumulator(SharedAccumulator a);
   void set_scatter_mapping(TileScatterMapping m);
   void set_tile_edge(int edge);  // GpuTiledSpreader::set_tile_edge
+  void set_node_update_blocks(int blocks_per_sm);  // GpuImmersedBoundary::set_node_update_blocks
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

@@ -62,6 +62,7 @@ struct GpuImmersedBoundary::Impl {
   int record_M = 0;            // atomic record: markers in prev_X
   ibm::WallSpreading rule = ibm::WallSpreading::adjoint;  // the ghost rows' sign (core/ibm/marker_stencil.hpp)
   ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4;    // the weights (core/ibm/delta_kernel.hpp)
+  int node_update_blocks = 1;                               // set_node_update_blocks
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
@@ -117,8 +118,20 @@ void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegra
                                   Vec3* d_X, int M) {
   if (M <= 0) return;
   const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom, d_->kernel};
-  k::advance<<<blocks(M, k::kMarkerBlock), k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
+  const unsigned b = blocks(M, k::kMarkerBlock);
+  if (d_->node_update_blocks == 8)
+    k::advance_capped<8><<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
+  else if (d_->node_update_blocks == 4)
+    k::advance_capped<4><<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
+  else
+    k::advance<<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
+}
+
+void GpuImmersedBoundary::set_node_update_blocks(int blocks_per_sm) {
+  if (blocks_per_sm != 1 && blocks_per_sm != 4 && blocks_per_sm != 8)
+    throw std::invalid_argument("node update: blocks per SM must be 1, 4 or 8");
+  d_->node_update_blocks = blocks_per_sm;
 }
 
 void GpuImmersedBoundary::spread(const Vec3* d_X, const Vec3* d_F, int M, double* d_field, Clear clear) {

@@ -66,6 +66,10 @@ class GpuImmersedBoundary {
 
   // d_X[m] <- Euler or RK4 update on the frozen field d_u (advance_position, same stages).
   void advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt, Vec3* d_X, int M);
+  // The node update's register cap, a benchmark switch (the same bits): its kernel launched with
+  // registers for 1 (the compiler's choice), 4 or 8 blocks of 128 threads per SM. Nsight Compute
+  // found it at 136 registers, 18.75% occupancy (docs/gpu-performance.md, "Latest").
+  void set_node_update_blocks(int blocks_per_sm);
 
   // ---- host wrappers (tests; same semantics and checks as the reference functions) --------
   // = reference::interpolate_velocities (throws as check_markers_in_channel); u is SoA as there

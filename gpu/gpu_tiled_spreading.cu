@@ -27,6 +27,9 @@ using namespace rbc::ibm;
 // Threads per tile block: 256 for 8^3 tiles, 512 for 16^3 (two candidate segments each).
 template <int E>
 constexpr int tile_threads = E <= 8 ? 256 : 512;
+// TileScatterMapping::candidates_capped: blocks per SM for 1,024 resident threads, 64 registers each.
+template <int E>
+constexpr int capped_blocks = 1024 / tile_threads<E>;
 static_assert(max_segments<8> <= 2 * tile_threads<8> && max_segments<16> <= 2 * tile_threads<16>,
               "two candidate segments per thread");
 // The tile kernels' shared memory is dynamic (16^3 tiles need more than the static 48 kB).
@@ -191,10 +194,11 @@ __device__ void write_tile(const Acc& acc, const FixedScale& sc, const Grid& g, 
 }
 
 template <SharedAccumulator A, bool kStrided, int E>
-__global__ void __launch_bounds__(tile_threads<E>)
-    tile_scatter(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
-                 const int* __restrict__ start, const int* __restrict__ sorted, const TileStencil* __restrict__ st,
-                 const Vec3* __restrict__ F, const FixedScale* __restrict__ scale, double* __restrict__ field) {
+__device__ __forceinline__ void tile_scatter_body(const int* __restrict__ list, const int* __restrict__ n, Grid g,
+                                                  TileGrid t, const int* __restrict__ start,
+                                                  const int* __restrict__ sorted, const TileStencil* __restrict__ st,
+                                                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale,
+                                                  double* __restrict__ field) {
   auto& sh = *reinterpret_cast<TileShared<A, E>*>(tile_smem);
   if (static_cast<int>(blockIdx.x) >= *n) return;
   const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
@@ -221,6 +225,23 @@ __global__ void __launch_bounds__(tile_threads<E>)
   __syncthreads();
   write_tile<E>(acc, sc, g, b, field);
 }
+
+#define RBC_TILE_SCATTER_PARAMS                                                                               \
+  const int *__restrict__ list, const int *__restrict__ n, Grid g, TileGrid t, const int *__restrict__ start,  \
+      const int *__restrict__ sorted, const TileStencil *__restrict__ st, const Vec3 *__restrict__ F,          \
+      const FixedScale *__restrict__ scale, double *__restrict__ field
+
+template <SharedAccumulator A, bool kStrided, int E>
+__global__ void __launch_bounds__(tile_threads<E>) tile_scatter(RBC_TILE_SCATTER_PARAMS) {
+  tile_scatter_body<A, kStrided, E>(list, n, g, t, start, sorted, st, F, scale, field);
+}
+
+// TileScatterMapping::candidates_capped: the same with registers for capped_blocks<E> blocks per SM.
+template <SharedAccumulator A, int E>
+__global__ void __launch_bounds__(tile_threads<E>, capped_blocks<E>) tile_scatter_capped(RBC_TILE_SCATTER_PARAMS) {
+  tile_scatter_body<A, false, E>(list, n, g, t, start, sorted, st, F, scale, field);
+}
+#undef RBC_TILE_SCATTER_PARAMS
 
 // The per-entry mapping (TileScatterMapping::entries): each warp takes 32 candidates at a time,
 // packs their entries in the tile (core/ibm/tiled_scatter.hpp: pack_entries) into shared
@@ -314,12 +335,18 @@ ScatterLaunch scatter_kernel(SharedAccumulator acc, TileScatterMapping mapping) 
     l.kernel = split ? tile_scatter_entries<SA::split32, E> : tile_scatter_entries<SA::u64, E>;
     l.smem = split ? sizeof(EntryShared<SA::split32, E>) : sizeof(EntryShared<SA::u64, E>);
   } else {
-    const bool str = mapping == TileScatterMapping::strided_candidates;
-    l.kernel = split ? (str ? tile_scatter<SA::split32, true, E> : tile_scatter<SA::split32, false, E>)
-                     : (str ? tile_scatter<SA::u64, true, E> : tile_scatter<SA::u64, false, E>);
+    using Kernel = decltype(l.kernel);  // candidates, strided_candidates, candidates_capped
+    const Kernel k32[3] = {tile_scatter<SA::split32, false, E>, tile_scatter<SA::split32, true, E>,
+                           tile_scatter_capped<SA::split32, E>};
+    const Kernel k64[3] = {tile_scatter<SA::u64, false, E>, tile_scatter<SA::u64, true, E>,
+                           tile_scatter_capped<SA::u64, E>};
+    const int which = mapping == TileScatterMapping::strided_candidates  ? 1
+                      : mapping == TileScatterMapping::candidates_capped ? 2
+                                                                         : 0;
+    l.kernel = split ? k32[which] : k64[which];
     l.smem = split ? sizeof(TileShared<SA::split32, E>) : sizeof(TileShared<SA::u64, E>);
   }
-  static bool allowed[2][3] = {};  // per accumulator and mapping, once per process and edge
+  static bool allowed[2][4] = {};  // per accumulator and mapping, once per process and edge
   bool& done = allowed[split][static_cast<int>(mapping)];
   if (!done)
     RBC_CUDA_CHECK(cudaFuncSetAttribute(l.kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, static_cast<int>(l.smem)));

@@ -33,8 +33,11 @@ enum class SharedAccumulator { u64, split32 };
 //    walking its rows in the tile (the default);
 //  - strided_candidates: the same, the lanes' candidates warp_strided (total/32 apart);
 //  - entries: each warp packs 32 candidates' entries (pack_entries) into one dense range and
-//    its lanes take consecutive entries: every lane busy, no divergent row walks.
-enum class TileScatterMapping { candidates, strided_candidates, entries };
+//    its lanes take consecutive entries: every lane busy, no divergent row walks;
+//  - candidates_capped: candidates with the registers capped for 4 blocks of 256 per SM (64 a
+//    thread, against 75 and 3 blocks: Nsight Compute found the scatter register-limited;
+//    docs/gpu-performance.md, "Latest"). The same arithmetic, so the same bits.
+enum class TileScatterMapping { candidates, strided_candidates, entries, candidates_capped };
 
 class GpuTiledSpreader {
  public:

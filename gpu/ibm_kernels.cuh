@@ -39,12 +39,25 @@ interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bot
 
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
 // reference/ibm_node_update.cpp. In place: each thread reads and writes only its marker.
-__global__ void __launch_bounds__(kMarkerBlock)
-advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
-                int M) {
+__device__ __forceinline__ void advance_marker(const ibm::LatticeVelocityOf<Vec3>& vel, ibm::NodeIntegrator integrator,
+                                               double dt, Vec3* __restrict__ X, int M) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
   X[m] = ibm::advance_position(X[m], dt, integrator, vel);
+}
+
+__global__ void __launch_bounds__(kMarkerBlock)
+advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X, int M) {
+  advance_marker(vel, integrator, dt, X, M);
+}
+
+// The same with registers for kMinBlocks blocks per SM (GpuImmersedBoundary::set_node_update_blocks):
+// 128 a thread at 4 blocks, 64 at 8, against advance's 136 on sm_90. The same arithmetic.
+template <int kMinBlocks>
+__global__ void __launch_bounds__(kMarkerBlock, kMinBlocks)
+advance_capped(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
+               int M) {
+  advance_marker(vel, integrator, dt, X, M);
 }
 
 // ---- per-slot kernels: thread (m, k) handles stencil entry k of marker m --------------------

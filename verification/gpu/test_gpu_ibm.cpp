@@ -240,6 +240,30 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
               gpu::build_policy().c_str(), static_cast<unsigned long long>(w.ulp), fast_dev);
 }
 
+// The node update's register caps (GpuImmersedBoundary::set_node_update_blocks: 4 and 8 blocks
+// per SM, a benchmark switch): the same kernel source, so in the verification build the same
+// bits as the uncapped launch (0 ULP); the fast build lets ptxas contract each instantiation on its
+// own, so there the deviation is bounded as the reference comparison above is (kFastRelTol).
+TEST(GpuIbm, NodeUpdateRegisterCapsGiveTheSameMarkers) {
+  RBC_REQUIRE_GPU();
+  const Grid g{40, 24, 36};
+  const auto u = random_field(g, 0.1, 91u);
+  const auto X0 = markers(g, 5000, 92u);
+  gpu::GpuImmersedBoundary ib(g);
+  std::vector<Vec3> X1 = X0;
+  ib.advance_markers(u, kWalls, NodeIntegrator::rk4, 1.0, X1);
+  for (int b : {4, 8}) {
+    ib.set_node_update_blocks(b);
+    std::vector<Vec3> Xb = X0;
+    ib.advance_markers(u, kWalls, NodeIntegrator::rk4, 1.0, Xb);
+    if (kExact)
+      EXPECT_EQ(test::compare(flat(Xb), flat(X1)).max_ulp, 0u) << b << " blocks per SM";
+    else
+      EXPECT_LE(position_deviation(Xb, X1), kFastRelTol) << b << " blocks per SM";
+  }
+  EXPECT_THROW(ib.set_node_update_blocks(3), std::invalid_argument);
+}
+
 // Device API with Clear::touched over several calls: markers move, their number changes (also
 // to 0), some calls take the atomic path. After every call the field equals a fresh
 // full-clear gather spread of the same markers (the GPU's own: bitwise in every build; the
@@ -309,7 +333,10 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
                           Variant{gpu::SharedAccumulator::split32, Map::strided_candidates, 8},
                           Variant{gpu::SharedAccumulator::split32, Map::entries, 8},
                           Variant{gpu::SharedAccumulator::u64, Map::entries, 8},
+                          Variant{gpu::SharedAccumulator::split32, Map::candidates_capped, 8},
+                          Variant{gpu::SharedAccumulator::u64, Map::candidates_capped, 8},
                           Variant{gpu::SharedAccumulator::split32, Map::candidates, 16},
+                          Variant{gpu::SharedAccumulator::split32, Map::candidates_capped, 16},
                           Variant{gpu::SharedAccumulator::split32, Map::entries, 16}})
     for (const Grid& g : grids)
       for (int M : {1, 7, 1001, 5000}) {
@@ -328,9 +355,10 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         tiled.spread_forces(X, F, ft);
         ib.spread_forces(X, F, fg);
         const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32") +
-                               (v.mapping == Map::strided_candidates ? ", strided"
-                                : v.mapping == Map::entries            ? ", per entry"
-                                                                       : "") +
+                               (v.mapping == Map::strided_candidates  ? ", strided"
+                                : v.mapping == Map::entries             ? ", per entry"
+                                : v.mapping == Map::candidates_capped   ? ", capped registers"
+                                                                        : "") +
                                (v.edge == 16 ? ", 16^3 tiles" : "");
         const auto d = test::compare(ft, fr);
         w.add(d);
