@@ -9,8 +9,9 @@ fields, t_marker from the rest of its coupled step (a large scene, where launche
 and t_0 from a whole run of a small scene (a paper case at a0 = 8): what its wall time per step
 holds beyond t_node N + t_marker M (kernel launches, host synchronisation, the sampled
 observables and outputs). FP32 storage (gpu.precision = "fp32") takes t_node from the FP32 fluid
-step measured the same way (fluid_step_fp32) and leaves t_marker alone (the cell stages are FP64
-either way). The steps, N and M of each scene come from `rbcrheo info --json`, so the table
+step measured the same way (fluid_step_fp32), and FP32 arithmetic ("fp32-arithmetic") from
+fluid_step_fp32_arithmetic where the model file has it; both leave t_marker alone (the cell
+stages are FP64 either way) and store 152 B per node less. The steps, N and M of each scene come from `rbcrheo info --json`, so the table
 follows the scene files.
 
     scripts/gpu_time_to_solution.py                      # the paper's cases at a0 = 8, 12, 16
@@ -48,7 +49,10 @@ def load_model(path):
     if t_0 < 0:
         sys.exit(f"gpu_time_to_solution: {path}: the measured run ({v['run_step_fp64']} ms a step) is faster than "
                  "its lattice and membrane parts; the coefficients do not belong together")
-    return {"t_node": {"fp64": t_node, "fp32": v["fluid_step_fp32"] / v["fluid_nodes"]}, "t_marker": t_marker,
+    t_nodes = {"fp64": t_node, "fp32": v["fluid_step_fp32"] / v["fluid_nodes"]}
+    if "fluid_step_fp32_arithmetic" in rows:  # optional: models before decision 56 lack it
+        t_nodes["fp32-arithmetic"] = float(rows["fluid_step_fp32_arithmetic"]["value"]) / v["fluid_nodes"]
+    return {"t_node": t_nodes, "t_marker": t_marker,
             "t_0": t_0, "card": rows["coupled_step_fp64"]["card"], "commit": rows["coupled_step_fp64"]["commit"]}
 
 
@@ -85,7 +89,7 @@ def table(exe, scenes, a0s, model, budget_min, extra=()):
         name = os.path.splitext(os.path.basename(scene))[0]
         for a0 in a0s:
             c = scene_counts(exe, scene, a0, extra)
-            for precision in ("fp64", "fp32"):
+            for precision in model["t_node"]:
                 row = {"case": name, "a0": a0, "precision": precision}
                 if "refused" in c:
                     row["refused"] = c["refused"]
@@ -93,7 +97,7 @@ def table(exe, scenes, a0s, model, budget_min, extra=()):
                     continue
                 ms = step_ms(model, precision, c["nodes"], c["markers"])
                 minutes = c["steps"] * ms / 6e4
-                gb = c["gpu_memory_gb"] - (FP32_SAVING_B_PER_NODE * c["nodes"] * 1e-9 if precision == "fp32" else 0)
+                gb = c["gpu_memory_gb"] - (FP32_SAVING_B_PER_NODE * c["nodes"] * 1e-9 if precision != "fp64" else 0)
                 row.update({"steps": c["steps"], "nodes": c["nodes"], "cells": c["cells"], "markers": c["markers"],
                             "ms_per_step": ms, "gpu_minutes": minutes, "gpu_memory_gb": gb,
                             "largest_nodes_80gb": CARD_BYTES / (gb * 1e9 / c["nodes"]),
@@ -116,10 +120,10 @@ def markdown(rows, model, budget_min):
             format(round(r["gpu_minutes"]), ","), r["gpu_memory_gb"], "yes" if r["fits_budget"] else "no",
             r["largest_nodes_80gb"] * 1e-6, r["largest_nodes_80gb"] ** (1 / 3)))
     out.append("")
-    out.append("(t_0 = %.3g ms per step, t_node = %.4g ns per lattice node (FP64), %.4g ns (FP32 storage), "
-               "t_marker = %.4g ns per membrane node, from %s at commit %s: data/perf/gpu_step_model.csv.)" % (
-                   model["t_0"], model["t_node"]["fp64"] * 1e6, model["t_node"]["fp32"] * 1e6,
-                   model["t_marker"] * 1e6, model["card"], model["commit"]))
+    t_nodes = ", ".join("%.4g ns (%s)" % (t * 1e6, p) for p, t in model["t_node"].items())
+    out.append("(t_0 = %.3g ms per step, t_node = %s per lattice node, t_marker = %.4g ns per membrane node, "
+               "from %s at commit %s: data/perf/gpu_step_model.csv.)" % (
+                   model["t_0"], t_nodes, model["t_marker"] * 1e6, model["card"], model["commit"]))
     return "\n".join(out) + "\n"
 
 

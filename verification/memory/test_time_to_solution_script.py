@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """scripts/gpu_time_to_solution.py (docs/gpu-performance.md, "Time to solution"): the step-time model on a scene whose
 counts `rbcrheo info --json` gives, against the model's formula worked by hand from a model file written
-here (t_node = 1e-6 ms, t_marker = 1e-4 ms, FP32 at 3/4 of the lattice part, and a run of 1e5 nodes and
+here (t_node = 1e-6 ms, t_marker = 1e-4 ms, FP32 storage at 3/4 of the lattice part and FP32
+arithmetic at 1/2, and a run of 1e5 nodes and
 1e4 markers at 1.6 ms a step, so t_0 = 1.6 - 0.1 - 1.0 = 0.5 ms), a scene the solver refuses at that
 resolution reported as such, and a model whose run is faster than its parts refused.
 
@@ -25,6 +26,7 @@ fluid_nodes,1000000,nodes,test card,0000000,2026-01-01,test
 coupled_step_fp64,11.0,ms,test card,0000000,2026-01-01,test
 coupled_markers,100000,membrane nodes,test card,0000000,2026-01-01,test
 fluid_step_fp32,0.75,ms,test card,0000000,2026-01-01,test
+fluid_step_fp32_arithmetic,0.5,ms,test card,0000000,2026-01-01,test
 run_step_fp64,1.6,ms,test card,0000000,2026-01-01,test
 run_nodes,100000,nodes,test card,0000000,2026-01-01,test
 run_markers,10000,membrane nodes,test card,0000000,2026-01-01,test
@@ -60,9 +62,13 @@ class TimeToSolution(unittest.TestCase):
         fp64 = next(r for r in rows if r["precision"] == "fp64")
         fp32 = next(r for r in rows if r["precision"] == "fp32")
         t64 = 0.5 + 1e-6 * N + 1e-4 * M  # t_0 + t_node N + t_marker M, t_marker = (11 - 1) ms / 1e5
+        fp32a = next(r for r in rows if r["precision"] == "fp32-arithmetic")
         t32 = 0.5 + 0.75e-6 * N + 1e-4 * M
+        t32a = 0.5 + 0.5e-6 * N + 1e-4 * M
         self.assertAlmostEqual(float(fp64["ms_per_step"]), t64, places=12)
         self.assertAlmostEqual(float(fp32["ms_per_step"]), t32, places=12)
+        self.assertAlmostEqual(float(fp32a["ms_per_step"]), t32a, places=12)
+        self.assertEqual(fp32a["gpu_memory_gb"], fp32["gpu_memory_gb"])  # both store 4-byte populations
         self.assertAlmostEqual(float(fp64["gpu_minutes"]), steps * t64 / 6e4, places=12)
         self.assertEqual(int(fp64["steps"]), steps)
         self.assertAlmostEqual(float(fp64["gpu_memory_gb"]), j["gpu_memory_gb"], places=12)
