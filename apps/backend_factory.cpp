@@ -77,6 +77,7 @@ std::unique_ptr<FluidSolver> make_fluid_solver(const std::string& backend, const
     run::set_device_description(gpu::device_description());  // summary.json's provenance
     return gpu::make_lbm_solver(g, tau0, gpu::storage_for_precision(precision));
 #else
+    (void)precision;  // gpu.precision: only the CUDA backend reads it
     throw InputError("--backend gpu: this build has no CUDA backend (configure with a CUDA compiler); allowed: cpu, reference");
 #endif
   }
