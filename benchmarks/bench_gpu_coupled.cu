@@ -260,9 +260,11 @@ int main(int argc, char** argv) {
   spread_line("spreading, sorted", st.spreading, B_spread);
   spread_line("spreading, atomic", sa.spreading, B_atomic);
   line("node update", stl.node_update, st.node_update, M, "markers", B_update);
-  for (const Switch& w : switches)  // the default: 8^3 tiles, a thread per candidate, split words
-    std::printf("  %-22s %9.4f ms (default tiles) against %9.4f ms (%s)\n", "A/B: spreading", stl.spreading / K,
-                w.t.spreading / static_cast<double>(w.t.steps), w.name.c_str());
+  for (const Switch& w : switches) {  // the default: 8^3 tiles, a thread per candidate, split words, no caps
+    const double Kw = static_cast<double>(w.t.steps);
+    std::printf("  %-22s spreading %7.4f, node update %7.4f ms (default) against %7.4f, %7.4f ms (%s)\n", "A/B:",
+                stl.spreading / K, stl.node_update / K, w.t.spreading / Kw, w.t.node_update / Kw, w.name.c_str());
+  }
   std::printf("  %-22s %9.4f | %9.4f ms\n", "volume projection", stl.volume / K, st.volume / K);
   std::printf("  %-22s %9.4f | %9.4f ms   (%.0f indicator rebuilds so far, %.3f s first one incl. setup)\n",
               "viscosity field", stl.viscosity / K, st.viscosity / K, cells.indicator_updates(), s_start);
