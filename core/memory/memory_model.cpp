@@ -276,7 +276,7 @@ std::string describe_memory(const scene::Scene& s, const LatticeUnits& u, const 
   std::snprintf(line, sizeof line, "  %-28s %14.6g   ", "host memory estimate [GB]", h.total * 1e-9);
   o << line << "--backend " << backend << ": " << describe_estimate(h, c) << " (docs/memory.md)\n";
   std::snprintf(line, sizeof line, "  %-28s %14.6g   --backend gpu: B/node and B/membrane node measured on an H100 "
-                "(docs/gpu.md)\n", "GPU memory estimate [GB]", d.total * 1e-9);
+                "(docs/gpu-performance.md, \"Memory\")\n", "GPU memory estimate [GB]", d.total * 1e-9);
   o << line;
   return o.str();
 }

@@ -4,7 +4,7 @@
 // elements and edges included) and once, at the phase of the run where they add up most.
 //  - host: the loops `--backend` chose (reference, cpu = the fast CPU solver, or gpu's host side),
 //    counted from the arrays the code allocates (the list is in memory_model.cpp);
-//  - device: `--backend gpu`, from the bytes cudaMemGetInfo measured on an H100 (docs/gpu.md,
+//  - device: `--backend gpu`, from the bytes cudaMemGetInfo measured on an H100 (docs/gpu-performance.md,
 //    "Memory").
 // `rbcrheo info` prints both; `rbcrheo run` and `resume` compare them with what is available
 // (core/memory/memory_check.hpp) and refuse a scene that cannot fit.
