@@ -1,6 +1,7 @@
 // `rbcrheo info SCENE [--set k=v ...] [--backend cpu|reference|gpu]`: the derived lattice
 // quantities, the stability numbers and the memory estimates (docs/memory.md; the host's for that
 // backend). `rbcrheo info --keys` prints every scene key (the body of docs/scenes.md); `--json` one object.
+#include <cstdio>
 #include <iostream>
 
 #include "apps/backend_factory.hpp"
@@ -9,6 +10,7 @@
 #include "core/cells/cell_placement.hpp"
 #include "core/input_error.hpp"
 #include "core/io/lattice_json.hpp"
+#include "core/memory/gpu_time_estimate.hpp"
 #include "core/memory/memory_model.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scene/scene.hpp"
@@ -20,7 +22,8 @@ namespace rbc::app {
 namespace {
 
 // `rbcrheo info --json`: the scene's name, the lattice object of summary.json, the run length,
-// the stability numbers, the cells, the memory estimates, the stages and the warnings.
+// the stability numbers, the cells, the memory estimates, the GPU time estimate, the stages and
+// the warnings.
 void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::StagePlan& plan,
                      const std::string& loops) {
   analysis::JsonWriter j(std::cout, /*pretty=*/false);
@@ -42,6 +45,7 @@ void print_info_json(const scene::Scene& s, const LatticeUnits& u, const run::St
     j.field("cells", 0);
   }
   j.field("gpu_memory_gb", memory::device_memory_estimate(s, u).total * 1e-9);
+  j.field("gpu_minutes_estimate", memory::gpu_minutes_estimate(s, u));
   j.field("host_memory_gb", memory::host_memory_estimate(s, u, loops).total * 1e-9);
   j.field("host_memory_backend", loops);
   std::vector<std::string> run, out;
@@ -84,6 +88,11 @@ Command add_info_command(CLI::App& root) {
               return 0;
             }
             std::cout << describe_units(s, u) << memory::describe_memory(s, u, loops);
+            char line[320];
+            std::snprintf(line, sizeof line, "  %-28s %14.6g   --backend gpu, gpu.precision = %s: t_0 + t_node N + "
+                          "t_marker M a step, measured on an H100 (docs/gpu-performance.md, \"Time to solution\")\n",
+                          "GPU time estimate [min]", memory::gpu_minutes_estimate(s, u), s.precision.c_str());
+            std::cout << line;
             std::cout << "  stages:";
             for (const auto& st : plan.run) std::cout << " " << st.name;
             std::cout << "\n  left out:";

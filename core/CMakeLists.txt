@@ -16,7 +16,7 @@ set(RBC_CORE_SOURCES
   membrane/evans_fung.cpp membrane/icosphere.cpp membrane/membrane_reference.cpp
   membrane/membrane_snapshot.cpp membrane/mesh_order.cpp membrane/mesh_quality.cpp membrane/mesh_topology.cpp
   membrane/mesh_vtp.cpp
-  memory/available_memory.cpp memory/memory_check.cpp memory/memory_model.cpp
+  memory/available_memory.cpp memory/gpu_time_estimate.cpp memory/memory_check.cpp memory/memory_model.cpp
   run/cell_settings.cpp run/cell_stepper.cpp run/checkpoint.cpp run/instability.cpp run/progress_line.cpp
   run/provenance.cpp run/quality_output.cpp run/resume_state.cpp run/rheology_output.cpp
   run/run_directory.cpp run/run_driver.cpp run/stage_plan.cpp run/stop_signal.cpp run/summary_json.cpp

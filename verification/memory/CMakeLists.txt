@@ -2,9 +2,11 @@
 # allocates, the readers of /proc and the cgroup files on fixtures, the check's verdicts; through
 # the command line, a scene too large refused before anything is allocated (exit 2, nothing
 # written), the 10% warning, an allocation that fails anyway (exit 1, no file left), and the
-# estimate within 5% of the peak resident memory of three short runs. All quick (seconds).
-rbc_add_test(test_memory SOURCES test_memory_model.cpp test_available_memory.cpp test_memory_cli.cpp)
-target_compile_definitions(test_memory PRIVATE RBCRHEO_EXE="$<TARGET_FILE:rbcrheo>")
+# estimate within 5% of the peak resident memory of three short runs; the GPU time estimate's
+# figures against data/perf/gpu_step_model.csv and its formula. All quick (seconds).
+rbc_add_test(test_memory SOURCES test_memory_model.cpp test_available_memory.cpp test_memory_cli.cpp
+             test_gpu_time_estimate.cpp)
+target_compile_definitions(test_memory PRIVATE RBCRHEO_EXE="$<TARGET_FILE:rbcrheo>" RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_memory rbcrheo)
 
 # scripts/gpu_time_to_solution.py (docs/gpu-performance.md, "Time to solution"): the step-time model on the

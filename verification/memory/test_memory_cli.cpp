@@ -244,19 +244,20 @@ TEST(MemoryCli, EstimateIsWithinFivePercentOfThePeakCellFree) { expect_estimate_
 TEST(MemoryCli, EstimateIsWithinFivePercentOfThePeakOneCapsule) { expect_estimate_near_peak("capsule", kCapsule); }
 TEST(MemoryCli, EstimateIsWithinFivePercentOfThePeakHundredCells) { expect_estimate_near_peak("hundred", kHundred); }
 
-// `rbcrheo info` prints both estimates; --json has host_memory_gb for the backend asked and
-// gpu_memory_gb.
+// `rbcrheo info` prints both estimates and the GPU time estimate (core/memory/gpu_time_estimate.hpp);
+// --json has host_memory_gb for the backend asked, gpu_memory_gb and gpu_minutes_estimate.
 TEST(MemoryCli, InfoPrintsHostAndDeviceEstimates) {
   const fs::path d = scratch("info");
   spit(d / "capsule.toml", kCapsule);
   Child c = run_child(rbcrheo({"info", (d / "capsule.toml").string()}));
   EXPECT_EQ(c.rc, 0) << c.out;
   for (const char* k : {"host memory estimate [GB]", "--backend cpu:", "membrane nodes (1 cell of 2,562)",
-                        "GPU memory estimate [GB]"})
+                        "GPU memory estimate [GB]", "GPU time estimate [min]", "gpu.precision = fp64"})
     EXPECT_NE(c.out.find(k), std::string::npos) << k << " in " << c.out;
   c = run_child(rbcrheo({"info", (d / "capsule.toml").string(), "--json", "--backend", "reference"}));
   EXPECT_EQ(c.rc, 0) << c.out;
-  for (const char* k : {"\"gpu_memory_gb\":", "\"host_memory_gb\":", "\"host_memory_backend\":\"reference\""})
+  for (const char* k : {"\"gpu_memory_gb\":", "\"gpu_minutes_estimate\":", "\"host_memory_gb\":",
+                        "\"host_memory_backend\":\"reference\""})
     EXPECT_NE(c.out.find(k), std::string::npos) << k << " in " << c.out;
   c = run_child(rbcrheo({"info", (d / "capsule.toml").string(), "--backend", "quantum"}));
   EXPECT_EQ(c.rc, 2) << c.out;
