@@ -6,6 +6,8 @@
 // t_node = the fluid step with its force, tau and u fields over its nodes; t_marker = the rest of
 // the phi = 0.41 coupled step over its markers; t_0 = what a whole run of a small scene spent per
 // step beyond those. FP32 storage and FP32 arithmetic take t_node from their own fluid pass.
+// t_0 is a coupled run's (its per-step synchronisations belong to the cell stages), so for a
+// cell-free scene the estimate is an upper bound.
 // `GpuTimeEstimate.CoefficientsAreTheModelFiles` holds the figures below to that file.
 #include <string>
 
