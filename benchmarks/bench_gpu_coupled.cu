@@ -37,6 +37,7 @@
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
 #include "gpu/device_cell_system.hpp"
+#include "gpu/gpu_ibm.hpp"
 #include "gpu/gpu_lbm_solver.hpp"
 
 using namespace rbc;
@@ -169,6 +170,7 @@ int main(int argc, char** argv) {
   // Same-process A/B of the tiles' benchmark switches against the default (same results;
   // docs/gpu-performance.md): each switched on alone. BENCH_COUPLED_NO_AB=1 leaves them out (shorter runs).
   using Map = gpu::TileScatterMapping;
+  using Loads = gpu::GpuImmersedBoundary::VelocityLoads;
   struct Switch {
     std::string name;
     std::function<void(bool)> set;
@@ -183,7 +185,17 @@ int main(int argc, char** argv) {
       {"tiles of 16^3", [&](bool on) { cells.set_tile_edge(on ? 16 : 8); }},
       {"scatter at 64 registers", [&](bool on) { cells.set_scatter_mapping(on ? Map::candidates_capped : Map::candidates); }},
       {"node update at 4 blocks/SM", [&](bool on) { cells.set_node_update_blocks(on ? 4 : 1); }},
-      {"node update at 8 blocks/SM", [&](bool on) { cells.set_node_update_blocks(on ? 8 : 1); }}};
+      {"node update at 8 blocks/SM", [&](bool on) { cells.set_node_update_blocks(on ? 8 : 1); }},
+      {"node update, 16-byte loads", [&](bool on) { cells.set_velocity_loads(on ? Loads::pairs : Loads::scalar); }},
+      {"16-byte loads at 4 blocks/SM", [&](bool on) {
+         cells.set_velocity_loads(on ? Loads::pairs : Loads::scalar);
+         cells.set_node_update_blocks(on ? 4 : 1);
+       }},
+      {"16-B loads, 4 blocks, scatter 64 reg", [&](bool on) {
+         cells.set_velocity_loads(on ? Loads::pairs : Loads::scalar);
+         cells.set_node_update_blocks(on ? 4 : 1);
+         cells.set_scatter_mapping(on ? Map::candidates_capped : Map::candidates);
+       }}};
   if (std::getenv("BENCH_COUPLED_NO_AB")) switches.clear();
   for (Switch& w : switches) {
     w.set(true);

@@ -346,6 +346,7 @@ void DeviceCellSystem::set_tile_edge(int edge) {
 }
 
 void DeviceCellSystem::set_node_update_blocks(int blocks_per_sm) { d_->ibm.set_node_update_blocks(blocks_per_sm); }
+void DeviceCellSystem::set_velocity_loads(GpuImmersedBoundary::VelocityLoads loads) { d_->ibm.set_velocity_loads(loads); }
 
 void DeviceCellSystem::set_stage_timing(bool on) {
   d_->clock.clear();

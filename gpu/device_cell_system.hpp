@@ -21,6 +21,7 @@
 #include "core/run/cell_stepper.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/units.hpp"
+#include "gpu/gpu_ibm.hpp"
 #include "gpu/gpu_tiled_spreading.hpp"
 
 namespace rbc::gpu {
@@ -61,6 +62,7 @@ class DeviceCellSystem final : public run::CellStepper {
   void set_scatter_mapping(TileScatterMapping m);
   void set_tile_edge(int edge);  // GpuTiledSpreader::set_tile_edge
   void set_node_update_blocks(int blocks_per_sm);  // GpuImmersedBoundary::set_node_update_blocks
+  void set_velocity_loads(GpuImmersedBoundary::VelocityLoads loads);  // GpuImmersedBoundary::set_velocity_loads
   void set_stage_timing(bool on);  // CUDA events around each stage
   // CUDA events around the phases inside the active spreader (sorted gather or tiles; the atomic
   // path has one phase, the stage itself); totals since the call that switched them on.

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -63,6 +64,7 @@ struct GpuImmersedBoundary::Impl {
   ibm::WallSpreading rule = ibm::WallSpreading::adjoint;  // the ghost rows' sign (core/ibm/marker_stencil.hpp)
   ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4;    // the weights (core/ibm/delta_kernel.hpp)
   int node_update_blocks = 1;                               // set_node_update_blocks
+  VelocityLoads velocity_loads = VelocityLoads::scalar;      // set_velocity_loads
 
   // Gather buffers (64 M contributions; touched nodes <= min(64 M, nodes)).
   DeviceBuffer<std::uint32_t> key, key_sorted, slot, slot_sorted, node, start;
@@ -114,19 +116,33 @@ void GpuImmersedBoundary::interpolate(const Vec3* d_u, WallSpeeds walls, const V
   RBC_CUDA_CHECK_LAUNCH();
 }
 
-void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
-                                  Vec3* d_X, int M) {
-  if (M <= 0) return;
-  const ibm::LatticeVelocityOf<Vec3> vel{d_u, g_, walls.top, walls.bottom, d_->kernel};
+namespace {
+template <class Vel>
+void launch_advance(int blocks_per_sm, Vel vel, NodeIntegrator integrator, double dt, Vec3* d_X, int M) {
   const unsigned b = blocks(M, k::kMarkerBlock);
-  if (d_->node_update_blocks == 8)
+  if (blocks_per_sm == 8)
     k::advance_capped<8><<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
-  else if (d_->node_update_blocks == 4)
+  else if (blocks_per_sm == 4)
     k::advance_capped<4><<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   else
     k::advance<<<b, k::kMarkerBlock>>>(vel, integrator, dt, d_X, M);
   RBC_CUDA_CHECK_LAUNCH();
 }
+}  // namespace
+
+void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegrator integrator, double dt,
+                                  Vec3* d_X, int M) {
+  if (M <= 0) return;
+  const bool aligned = reinterpret_cast<std::uintptr_t>(d_u) % 16 == 0;  // PackedVelocityPairs' loads
+  if (d_->velocity_loads == VelocityLoads::pairs && aligned)
+    launch_advance(d_->node_update_blocks, k::LatticeVelocityPairs{d_u, g_, walls.top, walls.bottom, d_->kernel},
+                   integrator, dt, d_X, M);
+  else
+    launch_advance(d_->node_update_blocks, ibm::LatticeVelocityOf<Vec3>{d_u, g_, walls.top, walls.bottom, d_->kernel},
+                   integrator, dt, d_X, M);
+}
+
+void GpuImmersedBoundary::set_velocity_loads(VelocityLoads loads) { d_->velocity_loads = loads; }
 
 void GpuImmersedBoundary::set_node_update_blocks(int blocks_per_sm) {
   if (blocks_per_sm != 1 && blocks_per_sm != 4 && blocks_per_sm != 8)

@@ -70,6 +70,11 @@ class GpuImmersedBoundary {
   // registers for 1 (the compiler's choice), 4 or 8 blocks of 128 threads per SM. Nsight Compute
   // found it at 136 registers, 18.75% occupancy (docs/gpu-performance.md, "Latest").
   void set_node_update_blocks(int blocks_per_sm);
+  // How the node update reads a node's packed velocity, a benchmark switch (the same doubles, so
+  // the same bits): three 8-byte loads, or two aligned 16-byte ones (ibm_kernels::PackedVelocityPairs;
+  // Nsight Compute found the node update bound by L1 throughput, docs/gpu-performance.md).
+  enum class VelocityLoads { scalar, pairs };
+  void set_velocity_loads(VelocityLoads loads);
 
   // ---- host wrappers (tests; same semantics and checks as the reference functions) --------
   // = reference::interpolate_velocities (throws as check_markers_in_channel); u is SoA as there

@@ -37,26 +37,59 @@ interpolate(const Vec3* __restrict__ u, Grid g, double wall_top, double wall_bot
   v[m] = ibm::interpolate_velocity(u, g, wall_top, wall_bottom, X[m], kernel);
 }
 
+// The packed velocity read as two aligned 16-byte loads per node instead of three 8-byte ones:
+// the same doubles, so the same sums. Node n's 24 bytes start at byte 24 n, 16-aligned for even
+// n: even n reads (ux, uy | uz, .), odd n (., ux | uy, uz). The last node of an odd-sized field
+// reads its uz alone, so no byte past the array is read. u must be 16-byte aligned
+// (GpuImmersedBoundary::advance checks; cudaMalloc gives 256).
+struct PackedVelocityPairs {
+  const Vec3* u;
+  Grid g;
+  __device__ __forceinline__ Vec3 operator()(int x, int y, int z) const {
+    const std::size_t n = g.index(x, y, z);
+    const bool odd = n & 1u;
+    const double* p = reinterpret_cast<const double*>(u) + 3 * n;
+    const double2* q = reinterpret_cast<const double2*>(p - (odd ? 1 : 0));
+    const double2 a = __ldg(q);
+    const double2 b = (!odd && n + 1 == g.nodes()) ? make_double2(__ldg(p + 2), 0.0) : __ldg(q + 1);
+    return odd ? Vec3{a.y, b.x, b.y} : Vec3{a.x, a.y, b.x};
+  }
+};
+
+// v(X) for the node update (core/ibm/interpolate_velocity.hpp) over the paired loads: the
+// callable of advance_position, as ibm::LatticeVelocityOf<Vec3> is over PackedVelocity.
+struct LatticeVelocityPairs {
+  const Vec3* u;
+  Grid g;
+  double wall_top, wall_bottom;
+  ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4;
+  __device__ __forceinline__ Vec3 operator()(Vec3 X) const {
+    return ibm::interpolate_velocity_at(PackedVelocityPairs{u, g}, g, wall_top, wall_bottom, X, kernel);
+  }
+};
+
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
 // reference/ibm_node_update.cpp. In place: each thread reads and writes only its marker.
-__device__ __forceinline__ void advance_marker(const ibm::LatticeVelocityOf<Vec3>& vel, ibm::NodeIntegrator integrator,
-                                               double dt, Vec3* __restrict__ X, int M) {
+// Vel: ibm::LatticeVelocityOf<Vec3> (three 8-byte loads a node) or LatticeVelocityPairs.
+template <class Vel>
+__device__ __forceinline__ void advance_marker(const Vel& vel, ibm::NodeIntegrator integrator, double dt,
+                                               Vec3* __restrict__ X, int M) {
   const int m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= M) return;
   X[m] = ibm::advance_position(X[m], dt, integrator, vel);
 }
 
+template <class Vel>
 __global__ void __launch_bounds__(kMarkerBlock)
-advance(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X, int M) {
+advance(Vel vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X, int M) {
   advance_marker(vel, integrator, dt, X, M);
 }
 
 // The same with registers for kMinBlocks blocks per SM (GpuImmersedBoundary::set_node_update_blocks):
 // 128 a thread at 4 blocks, 64 at 8, against advance's 136 on sm_90. The same arithmetic.
-template <int kMinBlocks>
+template <int kMinBlocks, class Vel>
 __global__ void __launch_bounds__(kMarkerBlock, kMinBlocks)
-advance_capped(ibm::LatticeVelocityOf<Vec3> vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X,
-               int M) {
+advance_capped(Vel vel, ibm::NodeIntegrator integrator, double dt, Vec3* __restrict__ X, int M) {
   advance_marker(vel, integrator, dt, X, M);
 }
 

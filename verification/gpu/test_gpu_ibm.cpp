@@ -194,13 +194,20 @@ TEST(GpuIbm, EulerAndRk4UpdatesStepByStep) {
   for (const Grid& g : kGrids)
     for (int M : kCounts) cases.push_back({g, M, false});
   cases.push_back({Grid{40, 24, 36}, 1001, true});
+  // Both ways of reading the packed velocity (GpuImmersedBoundary::set_velocity_loads): the same
+  // doubles, so each is held to the reference alike. The odd-sized grids (17 x 11 x 13, 5 x 7 x 3)
+  // have an even last node, whose uz the paired loads read alone: the markers on the top wall
+  // plane at the x seam reach it.
+  using Loads = gpu::GpuImmersedBoundary::VelocityLoads;
   for (const Case& c : cases)
+    for (Loads loads : {Loads::scalar, Loads::pairs})
     for (NodeIntegrator integ : {NodeIntegrator::euler, NodeIntegrator::rk4}) {
       const Grid& g = c.g;
       const int M = c.M;
       const std::string what = std::string(integ == NodeIntegrator::rk4 ? "rk4 " : "euler ") + label(g, M) +
-                               (c.clustered ? ", clustered" : "");
+                               (c.clustered ? ", clustered" : "") + (loads == Loads::pairs ? ", 16-byte loads" : "");
       gpu::GpuImmersedBoundary ib(g);
+      ib.set_velocity_loads(loads);
       auto X0 = markers(g, M, 31u + M);
       if (c.clustered)
         for (std::size_t m = 0; m < X0.size(); ++m)  // a ball of radius 2.5 around (20, 12, 18)
