@@ -191,6 +191,13 @@ int main(int argc, char** argv) {
          cells.set_velocity_loads(on ? Loads::pairs : Loads::scalar);
          cells.set_node_update_blocks(on ? 4 : 1);
        }},
+      {"scatter in 16-bit digit sums", [&](bool on) {
+         cells.set_shared_accumulator(on ? gpu::SharedAccumulator::digits16 : gpu::SharedAccumulator::split32);
+       }},
+      {"digit sums at 64 registers", [&](bool on) {
+         cells.set_shared_accumulator(on ? gpu::SharedAccumulator::digits16 : gpu::SharedAccumulator::split32);
+         cells.set_scatter_mapping(on ? Map::candidates_capped : Map::candidates);
+       }},
       {"16-B loads, 4 blocks, scatter 64 reg", [&](bool on) {
          cells.set_velocity_loads(on ? Loads::pairs : Loads::scalar);
          cells.set_node_update_blocks(on ? 4 : 1);

@@ -28,6 +28,7 @@ __global__ void finish_kernel(Grid g, double phi_max, unsigned long long* __rest
                               ibm::FixedScale* __restrict__ s) {
   const double Fmax = __longlong_as_double(static_cast<long long>(most[1]));
   *s = ibm::fixed_scale(Fmax, ibm::reach_bound(static_cast<long long>(most[0]), g, phi_max));
+  most[2] = most[0];         // kept for this call's scatter (last_most_per_bin)
   most[0] = 0, most[1] = 0;  // ready for the next call
 }
 
@@ -39,8 +40,8 @@ __global__ void __launch_bounds__(kBlock) clear_bins(const Vec3* __restrict__ X,
 }  // namespace
 
 DeviceFixedScale::DeviceFixedScale(const Grid& g) : g_(g) {
-  most_.resize(2);
-  RBC_CUDA_CHECK(cudaMemset(most_.data(), 0, 2 * sizeof(unsigned long long)));
+  most_.resize(3);
+  RBC_CUDA_CHECK(cudaMemset(most_.data(), 0, 3 * sizeof(unsigned long long)));
   scale_.resize(1);
   // The device writes FixedScale member by member; zero its padding too, so that a download copies
   // only initialised bytes (compute-sanitizer initcheck, docs/reliability.md).

@@ -26,13 +26,15 @@ class DeviceFixedScale {
   unsigned long long* maxima() { return most_.data(); }
   void finish();
   const ibm::FixedScale* device() const { return scale_.data(); }
+  // The most markers in one bin of the last finished call (device; the tiles' digit guard).
+  const unsigned long long* last_most_per_bin() const { return most_.data() + 2; }
   ibm::FixedScale download() const;  // synchronises (tests)
 
  private:
   Grid g_;
   ibm::DeltaKernel kernel_ = ibm::DeltaKernel::cosine4;
   DeviceBuffer<int> bin_markers_;            // per bin, zero between calls (compute() only)
-  DeviceBuffer<unsigned long long> most_;    // [0]: most markers in a bin, [1]: bits of Fmax
+  DeviceBuffer<unsigned long long> most_;    // [0]: most markers in a bin, [1]: bits of Fmax, [2]: [0] of the last call
   DeviceBuffer<ibm::FixedScale> scale_;
 };
 

@@ -7,8 +7,10 @@
 #include <climits>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "core/ibm/fixed_point_force.hpp"
+#include "core/ibm/marker_bins.hpp"
 #include "core/ibm/marker_check.hpp"
 #include "core/ibm/marker_stencil.hpp"
 #include "core/ibm/tiled_scatter.hpp"
@@ -124,6 +126,31 @@ struct TileAccumulator<SharedAccumulator::split32, E> {
   __device__ std::uint64_t sum(int i) const { return join_words(lo[i], hi[i]); }
 };
 
+// Four 32-bit sums of 16-bit digits (core/ibm/fixed_point_force.hpp): four atomics per sum whose
+// values are never read, so nothing waits on them. Valid below kDigitTermsMax entries at a node
+// (DigitGuard); the kernels otherwise run split32 in the same memory (it is smaller).
+template <int E>
+struct TileAccumulator<SharedAccumulator::digits16, E> {
+  unsigned w[kDigitWords][3 * tile_nodes<E>];
+  __device__ void clear(int i) {
+    for (int k = 0; k < kDigitWords; ++k) w[k][i] = 0;
+  }
+  __device__ void add(int i, std::uint64_t q) {
+    for (int k = 0; k < kDigitWords; ++k) atomicAdd(&w[k][i], digit16(q, k));
+  }
+  __device__ std::uint64_t sum(int i) const { return join_digits(w[0][i], w[1][i], w[2][i], w[3][i]); }
+};
+
+// The digits' precondition for one call: its fullest bin (DeviceFixedScale::last_most_per_bin)
+// times entry_bound's per-bin factor, below kDigitTermsMax. The same value in every thread.
+struct DigitGuard {
+  const unsigned long long* most;
+  long long per_bin;  // entry_bound(1, g)
+  __device__ bool digits_hold() const {
+    return static_cast<long long>(*most) < kDigitTermsMax / per_bin;  // most * per_bin < 2^16, no overflow
+  }
+};
+
 // Step 5: one block per active tile (blocks beyond *n return). The candidate segments
 // (core/ibm/tiled_scatter.hpp) are laid end to end by a block scan; each thread takes
 // candidates, adds their entries in the tile to the shared fixed-point accumulator, and the
@@ -193,12 +220,17 @@ __device__ void write_tile(const Acc& acc, const FixedScale& sc, const Grid& g, 
   }
 }
 
+#define RBC_TILE_SCATTER_PARAMS                                                                               \
+  const int *__restrict__ list, const int *__restrict__ n, Grid g, TileGrid t, const int *__restrict__ start,  \
+      const int *__restrict__ sorted, const TileStencil *__restrict__ st, const Vec3 *__restrict__ F,          \
+      const FixedScale *__restrict__ scale, DigitGuard guard, double *__restrict__ field
+#define RBC_TILE_SCATTER_ARGS list, n, g, t, start, sorted, st, F, scale, guard, field
+
 template <SharedAccumulator A, bool kStrided, int E>
-__device__ __forceinline__ void tile_scatter_body(const int* __restrict__ list, const int* __restrict__ n, Grid g,
-                                                  TileGrid t, const int* __restrict__ start,
-                                                  const int* __restrict__ sorted, const TileStencil* __restrict__ st,
-                                                  const Vec3* __restrict__ F, const FixedScale* __restrict__ scale,
-                                                  double* __restrict__ field) {
+__device__ __forceinline__ void tile_scatter_body(RBC_TILE_SCATTER_PARAMS) {
+  if constexpr (A == SharedAccumulator::digits16) {
+    if (!guard.digits_hold()) return tile_scatter_body<SharedAccumulator::split32, kStrided, E>(RBC_TILE_SCATTER_ARGS);
+  }
   auto& sh = *reinterpret_cast<TileShared<A, E>*>(tile_smem);
   if (static_cast<int>(blockIdx.x) >= *n) return;
   const TileWork w = begin_tile(list[blockIdx.x], g, t, start, sh);
@@ -226,22 +258,16 @@ __device__ __forceinline__ void tile_scatter_body(const int* __restrict__ list, 
   write_tile<E>(acc, sc, g, b, field);
 }
 
-#define RBC_TILE_SCATTER_PARAMS                                                                               \
-  const int *__restrict__ list, const int *__restrict__ n, Grid g, TileGrid t, const int *__restrict__ start,  \
-      const int *__restrict__ sorted, const TileStencil *__restrict__ st, const Vec3 *__restrict__ F,          \
-      const FixedScale *__restrict__ scale, double *__restrict__ field
-
 template <SharedAccumulator A, bool kStrided, int E>
 __global__ void __launch_bounds__(tile_threads<E>) tile_scatter(RBC_TILE_SCATTER_PARAMS) {
-  tile_scatter_body<A, kStrided, E>(list, n, g, t, start, sorted, st, F, scale, field);
+  tile_scatter_body<A, kStrided, E>(RBC_TILE_SCATTER_ARGS);
 }
 
 // TileScatterMapping::candidates_capped: the same with registers for capped_blocks<E> blocks per SM.
 template <SharedAccumulator A, int E>
 __global__ void __launch_bounds__(tile_threads<E>, capped_blocks<E>) tile_scatter_capped(RBC_TILE_SCATTER_PARAMS) {
-  tile_scatter_body<A, false, E>(list, n, g, t, start, sorted, st, F, scale, field);
+  tile_scatter_body<A, false, E>(RBC_TILE_SCATTER_ARGS);
 }
-#undef RBC_TILE_SCATTER_PARAMS
 
 // The per-entry mapping (TileScatterMapping::entries): each warp takes 32 candidates at a time,
 // packs their entries in the tile (core/ibm/tiled_scatter.hpp: pack_entries) into shared
@@ -263,11 +289,10 @@ struct EntryShared : TileShared<A, E> {
 };
 
 template <SharedAccumulator A, int E>
-__global__ void __launch_bounds__(tile_threads<E>)
-    tile_scatter_entries(const int* __restrict__ list, const int* __restrict__ n, Grid g, TileGrid t,
-                         const int* __restrict__ start, const int* __restrict__ sorted,
-                         const TileStencil* __restrict__ st, const Vec3* __restrict__ F,
-                         const FixedScale* __restrict__ scale, double* __restrict__ field) {
+__device__ __forceinline__ void tile_scatter_entries_body(RBC_TILE_SCATTER_PARAMS) {
+  if constexpr (A == SharedAccumulator::digits16) {
+    if (!guard.digits_hold()) return tile_scatter_entries_body<SharedAccumulator::split32, E>(RBC_TILE_SCATTER_ARGS);
+  }
   using Shared = EntryShared<A, E>;
   auto& sh = *reinterpret_cast<Shared*>(tile_smem);
   if (static_cast<int>(blockIdx.x) >= *n) return;
@@ -317,39 +342,49 @@ __global__ void __launch_bounds__(tile_threads<E>)
   write_tile<E>(acc, sc, g, b, field);
 }
 
+template <SharedAccumulator A, int E>
+__global__ void __launch_bounds__(tile_threads<E>) tile_scatter_entries(RBC_TILE_SCATTER_PARAMS) {
+  tile_scatter_entries_body<A, E>(RBC_TILE_SCATTER_ARGS);
+}
+#undef RBC_TILE_SCATTER_ARGS
+#undef RBC_TILE_SCATTER_PARAMS
+
 unsigned blocks(long long n, int b) { return static_cast<unsigned>((n + b - 1) / b); }
 
 // The scatter kernel for the switches, with its dynamic shared memory allowed.
 struct ScatterLaunch {
   void (*kernel)(const int*, const int*, Grid, TileGrid, const int*, const int*, const TileStencil*, const Vec3*,
-                 const FixedScale*, double*);
+                 const FixedScale*, DigitGuard, double*);
   std::size_t smem;
 };
+
+template <SharedAccumulator A, int E>
+ScatterLaunch scatter_kernel_of(TileScatterMapping mapping) {
+  if (mapping == TileScatterMapping::entries) return {tile_scatter_entries<A, E>, sizeof(EntryShared<A, E>)};
+  const std::size_t smem = sizeof(TileShared<A, E>);
+  if (mapping == TileScatterMapping::strided_candidates) return {tile_scatter<A, true, E>, smem};
+  if (mapping == TileScatterMapping::candidates_capped) return {tile_scatter_capped<A, E>, smem};
+  return {tile_scatter<A, false, E>, smem};
+}
 
 template <int E>
 ScatterLaunch scatter_kernel(SharedAccumulator acc, TileScatterMapping mapping) {
   using SA = SharedAccumulator;
-  const bool split = acc == SA::split32;
-  ScatterLaunch l;
-  if (mapping == TileScatterMapping::entries) {
-    l.kernel = split ? tile_scatter_entries<SA::split32, E> : tile_scatter_entries<SA::u64, E>;
-    l.smem = split ? sizeof(EntryShared<SA::split32, E>) : sizeof(EntryShared<SA::u64, E>);
-  } else {
-    using Kernel = decltype(l.kernel);  // candidates, strided_candidates, candidates_capped
-    const Kernel k32[3] = {tile_scatter<SA::split32, false, E>, tile_scatter<SA::split32, true, E>,
-                           tile_scatter_capped<SA::split32, E>};
-    const Kernel k64[3] = {tile_scatter<SA::u64, false, E>, tile_scatter<SA::u64, true, E>,
-                           tile_scatter_capped<SA::u64, E>};
-    const int which = mapping == TileScatterMapping::strided_candidates  ? 1
-                      : mapping == TileScatterMapping::candidates_capped ? 2
-                                                                         : 0;
-    l.kernel = split ? k32[which] : k64[which];
-    l.smem = split ? sizeof(TileShared<SA::split32, E>) : sizeof(TileShared<SA::u64, E>);
-  }
-  static bool allowed[2][4] = {};  // per accumulator and mapping, once per process and edge
-  bool& done = allowed[split][static_cast<int>(mapping)];
-  if (!done)
+  const ScatterLaunch l = acc == SA::u64        ? scatter_kernel_of<SA::u64, E>(mapping)
+                          : acc == SA::digits16 ? scatter_kernel_of<SA::digits16, E>(mapping)
+                                                : scatter_kernel_of<SA::split32, E>(mapping);
+  static bool allowed[3][4] = {};  // per accumulator and mapping, once per process and edge
+  bool& done = allowed[static_cast<int>(acc)][static_cast<int>(mapping)];
+  if (!done) {
+    int device = 0, most = 0;
+    RBC_CUDA_CHECK(cudaGetDevice(&device));
+    RBC_CUDA_CHECK(cudaDeviceGetAttribute(&most, cudaDevAttrMaxSharedMemoryPerBlockOptin, device));
+    if (l.smem > static_cast<std::size_t>(most))
+      throw std::invalid_argument("tiled spreading: this accumulator, mapping and tile edge need " +
+                                  std::to_string(l.smem) + " B of shared memory per block, the device allows " +
+                                  std::to_string(most));
     RBC_CUDA_CHECK(cudaFuncSetAttribute(l.kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, static_cast<int>(l.smem)));
+  }
   done = true;
   return l;
 }
@@ -446,8 +481,9 @@ void GpuTiledSpreader::Impl::spread(const Vec3* d_X, const Vec3* d_F, int M, dou
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.next(2);
   const ScatterLaunch l = scatter_kernel<E>(s.accumulator, s.mapping);
+  const DigitGuard guard{s.scale.last_most_per_bin(), entry_bound(1, g)};
   l.kernel<<<nt, tile_threads<E>, l.smem>>>(s.list.data(), s.n.data(), g, s.t, s.start.data(), s.sorted.data(),
-                                           s.st.data(), d_F, s.scale.device(), d_field);
+                                           s.st.data(), d_F, s.scale.device(), guard, d_field);
   RBC_CUDA_CHECK_LAUNCH();
   s.clock.end(3);
   std::swap(s.list, s.prev_list);
@@ -488,6 +524,12 @@ void GpuTiledSpreader::set_tile_edge(int edge) {
 }
 
 ibm::FixedScale GpuTiledSpreader::last_scale() const { return d_->scale.download(); }
+
+long long GpuTiledSpreader::last_most_per_bin() const {
+  unsigned long long most = 0;
+  RBC_CUDA_CHECK(cudaMemcpy(&most, d_->scale.last_most_per_bin(), sizeof most, cudaMemcpyDeviceToHost));
+  return static_cast<long long>(most);
+}
 
 void GpuTiledSpreader::spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F,
                                      std::vector<double>& field) {

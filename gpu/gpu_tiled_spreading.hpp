@@ -25,8 +25,11 @@
 namespace rbc::gpu {
 
 // The tile's shared accumulator: 64-bit words, or two 32-bit words per sum (the default; the
-// same bits, decision 39). A benchmark switch.
-enum class SharedAccumulator { u64, split32 };
+// same bits, decision 39), or four 32-bit sums of 16-bit digits added by atomics whose value is
+// never read back (no carry to wait for; core/ibm/fixed_point_force.hpp). The digits need fewer
+// than 2^16 entries at a node (core/ibm/marker_bins.hpp, entry_bound of the call's fullest bin);
+// a call above that adds as split32 in the same words. A benchmark switch; the same bits.
+enum class SharedAccumulator { u64, split32, digits16 };
 
 // A tile's work over its threads (core/ibm/tiled_scatter.hpp):
 //  - candidates: a thread per candidate, consecutive candidates on neighbouring lanes, each
@@ -74,6 +77,9 @@ class GpuTiledSpreader {
 
   // The fixed-point scale of the last call (synchronises; tests).
   ibm::FixedScale last_scale() const;
+  // The most markers in one bin at the last call (synchronises; tests: with entry_bound, whether
+  // SharedAccumulator::digits16 added in digits or fell back to split32).
+  long long last_most_per_bin() const;
 
   // Host wrapper (tests): field resized to 3 * nodes, whole field zeroed first.
   void spread_forces(const std::vector<Vec3>& X, const std::vector<Vec3>& F, std::vector<double>& field);

@@ -134,6 +134,22 @@ RBC_HD_INLINE std::uint64_t join_words(std::uint32_t lo, std::uint32_t hi) {
   return (static_cast<std::uint64_t>(hi) << 32) | lo;
 }
 
+// A fixed-point sum held as four 32-bit sums of 16-bit digits, for shared-memory atomics whose
+// value is never read back (gpu/gpu_tiled_spreading.cu, SharedAccumulator::digits16): with
+// q = d_0 + d_1 2^16 + d_2 2^32 + d_3 2^48 (0 <= d_k < 2^16, the two's-complement bits), word k
+// adds d_k of every contribution. Fewer than 2^16 contributions keep each word below 2^32, so no
+// word wraps and w_0 + w_1 2^16 + w_2 2^32 + w_3 2^48 (mod 2^64) is the sum mod 2^64 exactly, in
+// any order: the same bits as the 64-bit sum.
+constexpr int kDigitWords = 4;
+constexpr long long kDigitTermsMax = 1LL << 16;  // a sum of digits holds fewer terms than this
+
+RBC_HD_INLINE std::uint32_t digit16(std::uint64_t q, int k) { return static_cast<std::uint32_t>((q >> (16 * k)) & 0xffffu); }
+
+RBC_HD_INLINE std::uint64_t join_digits(std::uint32_t w0, std::uint32_t w1, std::uint32_t w2, std::uint32_t w3) {
+  return static_cast<std::uint64_t>(w0) + (static_cast<std::uint64_t>(w1) << 16) +
+         (static_cast<std::uint64_t>(w2) << 32) + (static_cast<std::uint64_t>(w3) << 48);
+}
+
 // |F_m|_inf = max_a |F_m,a|, NaN if a component is NaN. The scale takes the maximum over the
 // markers (any order gives the same value); an inf or NaN makes it non-finite (fixed_scale).
 RBC_HD_INLINE double max_abs_component(Vec3 F) {

@@ -58,4 +58,22 @@ RBC_HD_INLINE double reach_bound(long long max_per_bin, const Grid& g, double ph
   return static_cast<double>(max_per_bin) * static_cast<double>(cx * rows * cz) * (wx * wz);
 }
 
+// A bound on the number of entries (stencil rows landing on it, over all markers) that one node
+// receives when no bin holds more than max_per_bin markers: the node's candidate bins as in
+// reach_bound, times the rows of one marker that can land on one node: one per axis, except two
+// in y through the wall mirror, and several in x, z (y) when n < 4 (wrapped rows; mirror_row's
+// clamp). The digit sums of SharedAccumulator::digits16 need it below kDigitTermsMax.
+RBC_HD_INLINE long long entry_bound(long long max_per_bin, const Grid& g) {
+  int rows = 0;
+  for (int y = 0; y < g.ny; ++y) {
+    int lo, hi;
+    bin_row_range(y, g.ny, lo, hi);
+    rows = hi - lo + 1 > rows ? hi - lo + 1 : rows;
+  }
+  const int cx = g.nx < 4 ? g.nx : 4, cz = g.nz < 4 ? g.nz : 4;
+  const int mx = g.nx < 4 ? (4 + g.nx - 1) / g.nx : 1, mz = g.nz < 4 ? (4 + g.nz - 1) / g.nz : 1;
+  const int my = g.ny < 4 ? 4 : 2;
+  return max_per_bin * static_cast<long long>(cx) * rows * cz * mx * my * mz;
+}
+
 }  // namespace rbc::ibm

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/ibm/interpolate_velocity.hpp"
+#include "core/ibm/marker_bins.hpp"
 #include "gpu/device_buffer.hpp"
 #include "gpu/device_fixed_scale.hpp"
 #include "gpu/gpu_ibm.hpp"
@@ -344,7 +345,11 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
                           Variant{gpu::SharedAccumulator::u64, Map::candidates_capped, 8},
                           Variant{gpu::SharedAccumulator::split32, Map::candidates, 16},
                           Variant{gpu::SharedAccumulator::split32, Map::candidates_capped, 16},
-                          Variant{gpu::SharedAccumulator::split32, Map::entries, 16}})
+                          Variant{gpu::SharedAccumulator::split32, Map::entries, 16},
+                          Variant{gpu::SharedAccumulator::digits16, Map::candidates, 8},
+                          Variant{gpu::SharedAccumulator::digits16, Map::candidates_capped, 8},
+                          Variant{gpu::SharedAccumulator::digits16, Map::entries, 8},
+                          Variant{gpu::SharedAccumulator::digits16, Map::candidates, 16}})
     for (const Grid& g : grids)
       for (int M : {1, 7, 1001, 5000}) {
         const gpu::SharedAccumulator acc = v.acc;
@@ -361,7 +366,10 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         sp.spread(X, F, fr);
         tiled.spread_forces(X, F, ft);
         ib.spread_forces(X, F, fg);
-        const std::string at = label(g, M) + (acc == gpu::SharedAccumulator::u64 ? ", u64" : ", split32") +
+        const std::string at = label(g, M) +
+                               (acc == gpu::SharedAccumulator::u64        ? ", u64"
+                                : acc == gpu::SharedAccumulator::digits16 ? ", digits16"
+                                                                          : ", split32") +
                                (v.mapping == Map::strided_candidates  ? ", strided"
                                 : v.mapping == Map::entries             ? ", per entry"
                                 : v.mapping == Map::candidates_capped   ? ", capped registers"
@@ -372,6 +380,8 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         expect_agree(d, "tiled spreading " + at);
         EXPECT_EQ(test::compare(ft, fg).max_ulp, 0u) << "tiled vs GPU gather, " << at;
         EXPECT_EQ(tiled.last_scale().e, sp.last_scale().e) << "fused scale, " << at;
+        if (acc == gpu::SharedAccumulator::digits16 && M > 1)  // these random markers take the digits path
+          EXPECT_LT(tiled.last_most_per_bin() * ibm::entry_bound(1, g), ibm::kDigitTermsMax) << at;
       }
   // The fused scale (maxima taken in the stencil pass): a pile-up of 600 markers in one bin
   // (the bin count sets e), and non-finite forces (NaN field at the touched nodes).
@@ -379,7 +389,9 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
     const Grid g{20, 14, 18};
     std::vector<Vec3> X(600, Vec3{5.3, 6.6, 7.1});
     const auto F = random_vectors(X.size(), 1.0, 31);
+    // digits16 falls back to split32 here: 600 markers in a bin exceed its 2^16 entries a node.
     for (const double bad : {1.0, static_cast<double>(NAN), HUGE_VAL})
+      for (const gpu::SharedAccumulator acc : {gpu::SharedAccumulator::split32, gpu::SharedAccumulator::digits16})
       for (const Map mapping : {Map::candidates, Map::entries}) {
         std::vector<Vec3> Fb = F;
         Fb[300].z *= bad;
@@ -388,7 +400,9 @@ TEST(GpuIbm, TiledSpreadingEqualsReference) {
         sp.spread(X, Fb, fr);
         gpu::GpuTiledSpreader tiled(g);
         tiled.set_scatter_mapping(mapping);
+        tiled.set_shared_accumulator(acc);
         tiled.spread_forces(X, Fb, ft);
+        EXPECT_GE(tiled.last_most_per_bin() * ibm::entry_bound(1, g), ibm::kDigitTermsMax) << "pile-up";
         const ibm::FixedScale s = tiled.last_scale();
         EXPECT_EQ(s.finite, sp.last_scale().finite) << "pile-up, factor " << bad;
         if (s.finite) EXPECT_EQ(s.e, sp.last_scale().e) << "pile-up";

@@ -172,6 +172,58 @@ TEST(FixedPoint, SplitWordSumsEqualTheirSixtyFourBitSum) {
   EXPECT_EQ(carry_out(5u, 0u), 0u);
 }
 
+// The digit accumulator (four 32-bit sums of 16-bit digits, SharedAccumulator::digits16): any
+// order, up to kDigitTermsMax - 1 terms, gives the 64-bit sum exactly. Three in four terms are -1
+// (every digit 0xffff) and the others negative values of every scale, so each word passes 2^31
+// (a signed or narrower word would wrap) and stays below 2^32.
+TEST(FixedPoint, DigitSumsEqualTheirSixtyFourBitSum) {
+  std::mt19937_64 rng(6);
+  std::vector<std::uint64_t> q(static_cast<std::size_t>(kDigitTermsMax - 1));
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::int64_t mag = static_cast<std::int64_t>(rng() >> (2 + i % 60));
+    q[i] = i % 4 == 0 ? static_cast<std::uint64_t>(-mag) : ~std::uint64_t{0};
+  }
+  std::uint64_t want = 0;
+  for (std::uint64_t a : q) want += a;
+  for (int k = 0; k < 3; ++k) {
+    std::uint32_t w[kDigitWords] = {};
+    std::uint64_t widest = 0;
+    for (std::uint64_t a : q) {
+      for (int d = 0; d < kDigitWords; ++d) {
+        const std::uint64_t next = static_cast<std::uint64_t>(w[d]) + digit16(a, d);
+        ASSERT_LT(next, std::uint64_t{1} << 32) << "a digit word wrapped";
+        w[d] = static_cast<std::uint32_t>(next);
+        widest = next > widest ? next : widest;
+      }
+    }
+    EXPECT_EQ(join_digits(w[0], w[1], w[2], w[3]), want) << "order " << k;
+    EXPECT_GT(widest, std::uint64_t{1} << 31) << "the words must pass 2^31";
+    std::shuffle(q.begin(), q.end(), rng);
+  }
+  EXPECT_EQ(join_digits(0xffffu, 0xffffu, 0xffffu, 0xffffu), ~std::uint64_t{0});
+  EXPECT_EQ(digit16(0x0123456789abcdefull, 0), 0xcdefu);
+  EXPECT_EQ(digit16(0x0123456789abcdefull, 3), 0x0123u);
+}
+
+// entry_bound: the most entries one node receives, counted by brute force over markers piled
+// max_per_bin deep in every bin of small and ordinary grids, never exceeds the bound.
+TEST(FixedPoint, EntryBoundHoldsTheMostEntriesAtOneNode) {
+  for (const Grid g : {Grid{1, 1, 1}, Grid{2, 3, 2}, Grid{3, 5, 7}, Grid{9, 8, 6}}) {
+    std::vector<long long> hits(g.nodes(), 0);
+    for (int fz = 0; fz < g.nz; ++fz)
+      for (int fy = kBinRowLow; fy < g.ny; ++fy)
+        for (int fx = 0; fx < g.nx; ++fx) {
+          MarkerStencil st = marker_stencil(Vec3{fx + 1.75, fy + 1.75, fz + 1.75});  // first node (fx, fy, fz)
+          ASSERT_EQ(st.y.first, fy);
+          for (int k = 0; k < kStencilNodes; ++k) ++hits[stencil_node(st, g, k).node];
+        }
+    long long most = 0;
+    for (long long h : hits) most = h > most ? h : most;
+    EXPECT_LE(most, entry_bound(1, g)) << g.nx << "x" << g.ny << "x" << g.nz;
+    EXPECT_GE(most, 1);
+  }
+}
+
 // The spread field against exact sums, within the bound per node (bulk, walls and seams), and
 // the error in units of Fmax (a double sum of ~15 terms of size ~0.1 Fmax rounds by ~1e-17 Fmax).
 TEST(FixedPoint, SpreadFieldWithinBoundOfExactSum) {
