@@ -40,40 +40,42 @@ RBC_HD_INLINE void bin_row_range(int y, int ny, int& lo, int& hi) {
   hi = y >= ny - 3 ? ny - 1 : y;
 }
 
+// The bins that can reach one node, per axis: min(4, nx) in x and min(4, nz) in z (first x and
+// z up to 3 below, wrapped), and the most first rows of bin_row_range over the rows of the box.
+struct NodeReach {
+  int cx, rows, cz;
+};
+RBC_HD_INLINE NodeReach node_reach(const Grid& g) {
+  NodeReach r{g.nx < 4 ? g.nx : 4, 0, g.nz < 4 ? g.nz : 4};
+  for (int y = 0; y < g.ny; ++y) {
+    int lo, hi;
+    bin_row_range(y, g.ny, lo, hi);
+    r.rows = hi - lo + 1 > r.rows ? hi - lo + 1 : r.rows;
+  }
+  return r;
+}
+
 // A bound on sum over the markers reaching one node of their total weight there, when no bin
-// holds more than max_per_bin markers: the node's candidate bins are min(4, nx) x (rows of
-// bin_row_range) x min(4, nz), and a marker's weight at one node is phi_x phi_y phi_z summed
-// over its rows landing there: phi <= phi_max for a single row (max_weight of the kernel,
+// holds more than max_per_bin markers: the node's candidate bins (node_reach), and a marker's
+// weight at one node is phi_x phi_y phi_z summed over its rows landing there: phi <= phi_max for a single row (max_weight of the kernel,
 // core/ibm/delta_kernel.hpp: 1/2 for the 4-point kernels, 2/3 for Roma's), <= 1 for several
 // (sum_j phi = 1), which only happens in y through the wall mirror, or in x, z when n < 4.
 RBC_HD_INLINE double reach_bound(long long max_per_bin, const Grid& g, double phi_max) {
-  int rows = 0;
-  for (int y = 0; y < g.ny; ++y) {
-    int lo, hi;
-    bin_row_range(y, g.ny, lo, hi);
-    rows = hi - lo + 1 > rows ? hi - lo + 1 : rows;
-  }
-  const int cx = g.nx < 4 ? g.nx : 4, cz = g.nz < 4 ? g.nz : 4;
+  const NodeReach r = node_reach(g);
   const double wx = g.nx < 4 ? 1.0 : phi_max, wz = g.nz < 4 ? 1.0 : phi_max;
-  return static_cast<double>(max_per_bin) * static_cast<double>(cx * rows * cz) * (wx * wz);
+  return static_cast<double>(max_per_bin) * static_cast<double>(r.cx * r.rows * r.cz) * (wx * wz);
 }
 
 // A bound on the number of entries (stencil rows landing on it, over all markers) that one node
-// receives when no bin holds more than max_per_bin markers: the node's candidate bins as in
-// reach_bound, times the rows of one marker that can land on one node: one per axis, except two
+// receives when no bin holds more than max_per_bin markers: the node's candidate bins
+// (node_reach), times the rows of one marker that can land on one node: one per axis, except two
 // in y through the wall mirror, and several in x, z (y) when n < 4 (wrapped rows; mirror_row's
 // clamp). The digit sums of SharedAccumulator::digits16 need it below kDigitTermsMax.
 RBC_HD_INLINE long long entry_bound(long long max_per_bin, const Grid& g) {
-  int rows = 0;
-  for (int y = 0; y < g.ny; ++y) {
-    int lo, hi;
-    bin_row_range(y, g.ny, lo, hi);
-    rows = hi - lo + 1 > rows ? hi - lo + 1 : rows;
-  }
-  const int cx = g.nx < 4 ? g.nx : 4, cz = g.nz < 4 ? g.nz : 4;
+  const NodeReach r = node_reach(g);
   const int mx = g.nx < 4 ? (4 + g.nx - 1) / g.nx : 1, mz = g.nz < 4 ? (4 + g.nz - 1) / g.nz : 1;
   const int my = g.ny < 4 ? 4 : 2;
-  return max_per_bin * static_cast<long long>(cx) * rows * cz * mx * my * mz;
+  return max_per_bin * static_cast<long long>(r.cx) * r.rows * r.cz * mx * my * mz;
 }
 
 }  // namespace rbc::ibm
