@@ -135,7 +135,8 @@ void GpuImmersedBoundary::advance(const Vec3* d_u, WallSpeeds walls, NodeIntegra
   if (M <= 0) return;
   const bool aligned = reinterpret_cast<std::uintptr_t>(d_u) % 16 == 0;  // PackedVelocityPairs' loads
   if (d_->velocity_loads == VelocityLoads::pairs && aligned)
-    launch_advance(d_->node_update_blocks, k::LatticeVelocityPairs{d_u, g_, walls.top, walls.bottom, d_->kernel},
+    launch_advance(d_->node_update_blocks,
+                   ibm::LatticeVelocityAt<k::PackedVelocityPairs>{{d_u, g_}, g_, walls.top, walls.bottom, d_->kernel},
                    integrator, dt, d_X, M);
   else
     launch_advance(d_->node_update_blocks, ibm::LatticeVelocityOf<Vec3>{d_u, g_, walls.top, walls.bottom, d_->kernel},

@@ -56,21 +56,10 @@ struct PackedVelocityPairs {
   }
 };
 
-// v(X) for the node update (core/ibm/interpolate_velocity.hpp) over the paired loads: the
-// callable of advance_position, as ibm::LatticeVelocityOf<Vec3> is over PackedVelocity.
-struct LatticeVelocityPairs {
-  const Vec3* u;
-  Grid g;
-  double wall_top, wall_bottom;
-  ibm::DeltaKernel kernel = ibm::DeltaKernel::cosine4;
-  __device__ __forceinline__ Vec3 operator()(Vec3 X) const {
-    return ibm::interpolate_velocity_at(PackedVelocityPairs{u, g}, g, wall_top, wall_bottom, X, kernel);
-  }
-};
-
 // X_m <- Euler / RK4 step on the frozen field (k1..k4 in the order of advance_position):
 // reference/ibm_node_update.cpp. In place: each thread reads and writes only its marker.
-// Vel: ibm::LatticeVelocityOf<Vec3> (three 8-byte loads a node) or LatticeVelocityPairs.
+// Vel: ibm::LatticeVelocityOf<Vec3> (three 8-byte loads a node) or
+// ibm::LatticeVelocityAt<PackedVelocityPairs>.
 template <class Vel>
 __device__ __forceinline__ void advance_marker(const Vel& vel, ibm::NodeIntegrator integrator, double dt,
                                                Vec3* __restrict__ X, int M) {

@@ -92,4 +92,17 @@ struct LatticeVelocityOf {
 };
 using LatticeVelocity = LatticeVelocityOf<double>;
 
+// The same callable over any node accessor: a backend's own reader of the same doubles (the GPU's
+// paired loads, gpu/ibm_kernels.cuh) gives the same sum.
+template <class NodeVelocity>
+struct LatticeVelocityAt {
+  NodeVelocity u_at;
+  Grid g;
+  double wall_top, wall_bottom;
+  DeltaKernel kernel = DeltaKernel::cosine4;
+  RBC_HD_INLINE Vec3 operator()(Vec3 X) const {
+    return interpolate_velocity_at(u_at, g, wall_top, wall_bottom, X, kernel);
+  }
+};
+
 }  // namespace rbc::ibm
